@@ -5,6 +5,7 @@
 #include "expr/expression.hpp"
 #include "expr/fuse.hpp"
 #include "expr/sandwich.hpp"
+#include "ops/batch.hpp"
 #include "ops/interior.hpp"
 #include "ops/matrix.hpp"
 #include "ops/measure.hpp"

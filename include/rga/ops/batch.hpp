@@ -1,0 +1,308 @@
+// Moving many points, lines or planes by one motor or flector.
+//
+//   rga::transform(Q, std::span<const point<T>> in, std::span<point<T>> out)   (also line, plane)
+//   rga::transform(Q, point_columns<const T> in, point_columns<T> out)          (separate arrays)
+//
+// The sandwich X ⟇ u ⟇ X̰ is linear in u. The engine's fused sandwich (expr/sandwich.hpp) gives
+// that linear map as matrix cells M_rj, with the pattern of non-zero cells known at compile time
+// (for a point: x, y, z each from x, y, z, w, and w from w alone; 13 cells). The batch forms the
+// cells once per call, signs folded in, and then computes out_r = Σ_j M_rj u_j for every item:
+// a point costs 13 multiplies and 9 adds, a line 27 and 21, a plane 13 and 9 (asserted in
+// tests/test_batch.cpp on a counting scalar).
+//
+// The loop runs on std::experimental::simd lanes (the native width of the target: 4 floats with
+// plain SSE2, 16 with AVX-512), so it is vectorized by construction and keeps its speed at -O2,
+// where the optimizer's cost model does not vectorize the scalar loop. Scalars that are not float
+// or double (Boost.Multiprecision, counting scalars) run the same code one item at a time.
+//
+// Preconditions (rga::precondition reasons): every column and span of a call has the same size;
+// in and out are either the same arrays (in place) or do not overlap. X is unit, as for the
+// single-item transform (ops/transform.hpp): then the result equals transform(X, u) item by item
+// (to rounding). Points given as x, y, z columns without w are unit points (w = 1); out.w, if
+// empty, is not written.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <span>
+#include <type_traits>
+#include <utility>
+
+#if __has_include(<experimental/simd>)
+#include <experimental/simd>
+#define RGA_HAVE_STD_SIMD 1
+#else
+#define RGA_HAVE_STD_SIMD 0
+#endif
+
+#include "../core/precondition.hpp"
+#include "../expr/sandwich.hpp"
+#include "../reflect/describe.hpp"
+#include "../rigid3/types.hpp"
+
+// The per-item kernel is inlined into its loop even at -O2, where GCC's heuristics would otherwise
+// leave a call per item.
+#if defined(__GNUC__) || defined(__clang__)
+#define RGA_BATCH_INLINE [[gnu::always_inline]] inline
+#else
+#define RGA_BATCH_INLINE inline
+#endif
+
+namespace rga {
+
+namespace precondition {
+struct batch_sizes_must_match {
+  static constexpr const char* what = "rga::transform (batch): the input and output sizes differ";
+};
+}  // namespace precondition
+
+// The operators of a batch transform: a (unit) motor or flector.
+template <class X>
+concept rigid_operator = std::is_same_v<X, motor<scalar_of<X>>> || std::is_same_v<X, flector<scalar_of<X>>>;
+
+// Separate coordinate arrays, one per member of the named type, in its member order. T is
+// `const S` for inputs.
+template <class T>
+struct point_columns {
+  std::span<T> x, y, z, w{};  // w empty: every point has weight 1
+};
+template <class T>
+struct line_columns {
+  std::span<T> vx, vy, vz, mx, my, mz;
+};
+template <class T>
+struct plane_columns {
+  std::span<T> x, y, z, w;
+};
+
+namespace detail::batch {
+
+// The linear map u -> X ⟇ u ⟇ X̰ on operands of shape SU as signed cells: out_r = Σ m[c] u_in(c)
+// over the cells c of slot r.
+template <class X, shape_t SU>
+struct linear_map {
+  using T = scalar_of<X>;
+  using op_type = sandwich_operator<algebra_of<X>, T, shape_of<X>, SU>;
+  using plan = typename op_type::plan;
+  static constexpr std::size_t cells = plan::n.cells, in_size = shape_size(SU), out_size = plan::size;
+  static_assert(plan::shape == SU, "rga: a batch transform keeps the operand's type");
+
+  std::array<T, cells> m{};
+  constexpr explicit linear_map(const X& x) {
+    const op_type op(x);
+    for (std::size_t c = 0; c < cells; ++c) m[c] = plan::data.cells[c].negative ? T(-op.cells[c]) : op.cells[c];
+  }
+
+  // One result slot from operand lanes u (anything with * and +: a scalar or a simd vector). The
+  // operand slot One, if any, is known to hold 1, so its cells are added without a multiply.
+  template <std::size_t One, std::size_t C, class L, class M>
+  RGA_BATCH_INLINE static L term(const M& lanes, const std::array<L, in_size>& u) {
+    if constexpr (plan::data.cells[C].in == One)
+      return lanes[C];
+    else
+      return lanes[C] * u[plan::data.cells[C].in];
+  }
+  template <std::size_t One, std::size_t S, class L, class M, std::size_t... K>
+  RGA_BATCH_INLINE static L row(const M& lanes, const std::array<L, in_size>& u, std::index_sequence<K...>) {
+    constexpr std::size_t b = plan::data.out_begin[S];
+    L acc = term<One, b>(lanes, u);
+    ((acc = acc + term<One, b + 1 + K>(lanes, u)), ...);
+    return acc;
+  }
+  template <std::size_t One, class L, class M, std::size_t... S>
+  RGA_BATCH_INLINE static std::array<L, out_size> apply(const M& lanes, const std::array<L, in_size>& u,
+                                                        std::index_sequence<S...>) {
+    return {row<One, S>(lanes, u, std::make_index_sequence<plan::data.out_begin[S + 1] - plan::data.out_begin[S] - 1>{})...};
+  }
+  template <std::size_t One = in_size, class L, class M>
+  RGA_BATCH_INLINE static std::array<L, out_size> apply(const M& lanes, const std::array<L, in_size>& u) {
+    return apply<One>(lanes, u, std::make_index_sequence<out_size>{});
+  }
+};
+
+#if RGA_HAVE_STD_SIMD
+template <class T>
+inline constexpr bool simd_scalar = std::is_same_v<T, float> || std::is_same_v<T, double>;
+template <class T>
+using lanes_t = std::experimental::native_simd<T>;
+#else
+template <class T>
+inline constexpr bool simd_scalar = false;
+#endif
+
+// The columns of a call by storage slot (a named type's members are in declaration order, its
+// slots in basis order); a null slot is a missing w column and reads as 1.
+template <class T, std::size_t N>
+struct slot_columns {
+  std::array<T*, N> slot{};
+  std::size_t size = 0;
+  bool sizes_match = true;  // every non-missing column has `size` items
+};
+
+template <class Named, template <class> class Columns, class T>
+constexpr auto columns_by_slot(const Columns<T>& c) {
+  using layout = named_layout<Named>;
+  constexpr bool is_line = std::is_same_v<Columns<T>, line_columns<T>>;
+  static_assert(layout::n == (is_line ? 6 : 4), "rga: columns of another type");
+  std::array<std::span<T>, layout::n> members;
+  if constexpr (is_line)
+    members = {c.vx, c.vy, c.vz, c.mx, c.my, c.mz};
+  else
+    members = {c.x, c.y, c.z, c.w};
+  slot_columns<T, layout::n> r;
+  r.size = members[0].size();
+  for (std::size_t s = 0; s < layout::n; ++s) {
+    const std::size_t k = layout::member_of_slot[s];
+    const auto& col = members[k];
+    const bool may_be_missing = std::is_same_v<Columns<T>, point_columns<T>> && k == 3;  // a point's w
+    r.slot[s] = col.empty() && may_be_missing ? nullptr : col.data();
+    if (col.size() != r.size && !(col.empty() && may_be_missing)) r.sizes_match = false;
+  }
+  return r;
+}
+
+template <class L, class T>
+RGA_BATCH_INLINE L load(const T* p, std::size_t i) {
+  if constexpr (std::is_same_v<L, T>)
+    return p[i];
+  else
+    return L(p + i, std::experimental::element_aligned);
+}
+template <class L, class T>
+RGA_BATCH_INLINE void store(const L& v, T* p, std::size_t i) {
+  if constexpr (std::is_same_v<L, T>)
+    p[i] = v;
+  else
+    v.copy_to(p + i, std::experimental::element_aligned);
+}
+
+// Items i .. i + lanes of columns; L is T or a simd vector of T.
+template <class Map, std::size_t Missing, std::size_t Skip, class L, class M, class T, std::size_t N, std::size_t... K>
+RGA_BATCH_INLINE void columns_step(const M& lanes, const slot_columns<const T, N>& in, const slot_columns<T, N>& out,
+                                   std::size_t i, std::index_sequence<K...>) {
+  const std::array<L, N> u{(K == Missing ? L(T(1)) : load<L>(in.slot[K], i))...};
+  const auto r = Map::template apply<Missing>(lanes, u);
+  ((K != Skip ? store(r[K], out.slot[K], i) : void()), ...);
+}
+template <class Map, std::size_t Missing, std::size_t Skip, class L, class M, class T, std::size_t N>
+RGA_BATCH_INLINE void columns_step(const M& lanes, const slot_columns<const T, N>& in, const slot_columns<T, N>& out,
+                                   std::size_t i) {
+  columns_step<Map, Missing, Skip, L>(lanes, in, out, i, std::make_index_sequence<N>{});
+}
+
+// Missing: the slot of a missing input column (read as 1), Skip: the slot of an output column not
+// written; N for none. Both are template parameters so that the loop has no per-item branch.
+template <class X, shape_t SU, std::size_t Missing, std::size_t Skip, class T, std::size_t N>
+void run_columns(const X& x, const slot_columns<const T, N>& in, const slot_columns<T, N>& out) {
+  using map = linear_map<X, SU>;
+  const map f(x);
+  const std::size_t n = in.size;
+  std::size_t i = 0;
+#if RGA_HAVE_STD_SIMD
+  if constexpr (simd_scalar<T>) {
+    using V = lanes_t<T>;
+    std::array<V, map::cells> lanes;
+    for (std::size_t c = 0; c < map::cells; ++c) lanes[c] = V(f.m[c]);
+    for (; i + V::size() <= n; i += V::size()) columns_step<map, Missing, Skip, V>(lanes, in, out, i);
+  }
+#endif
+  for (; i < n; ++i) columns_step<map, Missing, Skip, T>(f.m, in, out, i);
+}
+
+template <class X, shape_t SU, class T, std::size_t N>
+void run_columns(const X& x, const slot_columns<const T, N>& in, const slot_columns<T, N>& out) {
+  constexpr std::size_t w = N - 1, none = N;  // only a point's w (its last slot, e4) may be missing
+  const bool in_w = in.slot[w] != nullptr, out_w = out.slot[w] != nullptr;
+  if (in_w && out_w)
+    run_columns<X, SU, none, none>(x, in, out);
+  else if (in_w)
+    run_columns<X, SU, none, w>(x, in, out);
+  else if (out_w)
+    run_columns<X, SU, w, none>(x, in, out);
+  else
+    run_columns<X, SU, w, w>(x, in, out);
+}
+
+// Items i .. i + lanes of an array: slot K of each item into lane l of u[K], and back.
+template <class Map, class L, class M, class U, std::size_t... K>
+RGA_BATCH_INLINE void items_step(const M& lanes, const U* in, U* out, std::index_sequence<K...>) {
+  if constexpr (std::is_same_v<L, scalar_of<U>>) {
+    const auto r = Map::apply(lanes, std::array<L, sizeof...(K)>{get_slot<K>(*in)...});
+    ((set_slot<K>(*out) = r[K]), ...);
+  } else {
+    const auto r = Map::apply(lanes, std::array<L, sizeof...(K)>{L([&](auto l) { return get_slot<K>(in[l]); })...});
+    for (std::size_t l = 0; l < L::size(); ++l) ((set_slot<K>(out[l]) = r[K][l]), ...);
+  }
+}
+
+template <class X, class U>
+void run_items(const X& x, std::span<const U> in, std::span<U> out) {
+  constexpr shape_t SU = shape_of<U>;
+  constexpr auto slots = std::make_index_sequence<shape_size(SU)>{};
+  using map = linear_map<X, SU>;
+  using T = scalar_of<U>;
+  const map f(x);
+  const std::size_t n = in.size();
+  std::size_t i = 0;
+#if RGA_HAVE_STD_SIMD
+  if constexpr (simd_scalar<T>) {
+    using V = lanes_t<T>;
+    std::array<V, map::cells> lanes;
+    for (std::size_t c = 0; c < map::cells; ++c) lanes[c] = V(f.m[c]);
+    for (; i + V::size() <= n; i += V::size()) items_step<map, V>(lanes, in.data() + i, out.data() + i, slots);
+  }
+#endif
+  for (; i < n; ++i) items_step<map, T>(f.m, in.data() + i, out.data() + i, slots);
+}
+
+}  // namespace detail::batch
+
+// Items in an array (array of structures).
+template <value X>
+  requires rigid_operator<X>
+void transform(const X& x, std::span<const point<scalar_of<X>>> in, std::span<point<scalar_of<X>>> out) {
+  expects<precondition::batch_sizes_must_match>(in.size() == out.size());
+  detail::batch::run_items(x, in, out);
+}
+template <value X>
+  requires rigid_operator<X>
+void transform(const X& x, std::span<const line<scalar_of<X>>> in, std::span<line<scalar_of<X>>> out) {
+  expects<precondition::batch_sizes_must_match>(in.size() == out.size());
+  detail::batch::run_items(x, in, out);
+}
+template <value X>
+  requires rigid_operator<X>
+void transform(const X& x, std::span<const plane<scalar_of<X>>> in, std::span<plane<scalar_of<X>>> out) {
+  expects<precondition::batch_sizes_must_match>(in.size() == out.size());
+  detail::batch::run_items(x, in, out);
+}
+
+namespace detail::batch {
+template <template <class> class Named, template <class> class Columns, class X>
+void transform_columns(const X& x, const Columns<const scalar_of<X>>& in, const Columns<scalar_of<X>>& out) {
+  using N = Named<scalar_of<X>>;
+  const auto i = columns_by_slot<N>(in);
+  const auto o = columns_by_slot<N>(out);
+  expects<precondition::batch_sizes_must_match>(i.sizes_match && o.sizes_match && i.size == o.size);
+  run_columns<X, shape_of<N>>(x, i, o);
+}
+}  // namespace detail::batch
+
+// Items in separate coordinate arrays (structure of arrays).
+template <value X>
+  requires rigid_operator<X>
+void transform(const X& x, point_columns<const scalar_of<X>> in, point_columns<scalar_of<X>> out) {
+  detail::batch::transform_columns<point>(x, in, out);
+}
+template <value X>
+  requires rigid_operator<X>
+void transform(const X& x, line_columns<const scalar_of<X>> in, line_columns<scalar_of<X>> out) {
+  detail::batch::transform_columns<line>(x, in, out);
+}
+template <value X>
+  requires rigid_operator<X>
+void transform(const X& x, plane_columns<const scalar_of<X>> in, plane_columns<scalar_of<X>> out) {
+  detail::batch::transform_columns<plane>(x, in, out);
+}
+
+}  // namespace rga
