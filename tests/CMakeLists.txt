@@ -64,6 +64,20 @@ endforeach()
 # recompiles whatever changed since, so it passes only if every file compiles
 # now (no check on stale object files).
 # ---------------------------------------------------------------------------
+# The batch transform picks its lane width from the target (16 bytes with SSE2, 64 with
+# AVX-512): test it again built for this machine's widest vectors.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native rga_have_march_native)
+if(rga_have_march_native)
+  add_executable(test_batch_native ${CMAKE_CURRENT_SOURCE_DIR}/test_batch.cpp)
+  target_link_libraries(test_batch_native PRIVATE rga_test_support rga_catch_main)
+  target_compile_options(test_batch_native PRIVATE -march=native)
+  catch_discover_tests(test_batch_native
+    TEST_PREFIX "test_batch_native."
+    EXTRA_ARGS --warn NoTests
+    PROPERTIES LABELS unit)
+endif()
+
 file(GLOB rga_static_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/static/*.cpp)
 if(rga_static_sources)
   add_library(rga_static_tests OBJECT ${rga_static_sources})

@@ -10,9 +10,9 @@
 // a point costs 13 multiplies and 9 adds, a line 27 and 21, a plane 13 and 9 (asserted in
 // tests/test_batch.cpp on a counting scalar).
 //
-// The loop runs on std::experimental::simd lanes (the native width of the target: 4 floats with
-// plain SSE2, 16 with AVX-512), so it is vectorized by construction and keeps its speed at -O2,
-// where the optimizer's cost model does not vectorize the scalar loop. Scalars that are not float
+// The loop runs on vector lanes (GCC/Clang vector extensions at the target's register width: 4
+// floats with plain SSE2, 16 with AVX-512), so it is vectorized by construction and keeps its
+// speed at -O2, where the optimizer's cost model does not vectorize the scalar loop. Scalars that are not float
 // or double (Boost.Multiprecision, counting scalars) run the same code one item at a time.
 //
 // Preconditions (rga::precondition reasons): every column and span of a call has the same size;
@@ -27,13 +27,6 @@
 #include <span>
 #include <type_traits>
 #include <utility>
-
-#if __has_include(<experimental/simd>)
-#include <experimental/simd>
-#define RGA_HAVE_STD_SIMD 1
-#else
-#define RGA_HAVE_STD_SIMD 0
-#endif
 
 #include "../core/precondition.hpp"
 #include "../expr/sandwich.hpp"
@@ -120,14 +113,31 @@ struct linear_map {
   }
 };
 
-#if RGA_HAVE_STD_SIMD
-template <class T>
-inline constexpr bool simd_scalar = std::is_same_v<T, float> || std::is_same_v<T, double>;
-template <class T>
-using lanes_t = std::experimental::native_simd<T>;
+// Lanes: a GCC/Clang vector of the target's widest registers (16 bytes with SSE2, 32 with AVX,
+// 64 with AVX-512). Vector extensions cost nothing to include (<experimental/simd> adds ~2.5 s
+// to every TU) and do not depend on the optimizer's cost model.
+#if defined(__GNUC__) || defined(__clang__)
+#define RGA_HAVE_LANES 1
+#if defined(__AVX512F__)
+inline constexpr std::size_t lane_bytes = 64;
+#elif defined(__AVX__)
+inline constexpr std::size_t lane_bytes = 32;
 #else
+inline constexpr std::size_t lane_bytes = 16;
+#endif
 template <class T>
-inline constexpr bool simd_scalar = false;
+inline constexpr bool lane_scalar = std::is_same_v<T, float> || std::is_same_v<T, double>;
+template <class T>
+struct lane_traits {
+  typedef T type __attribute__((vector_size(lane_bytes)));
+  static constexpr std::size_t size = lane_bytes / sizeof(T);
+};
+template <class T>
+using lanes_t = typename lane_traits<T>::type;
+#else
+#define RGA_HAVE_LANES 0
+template <class T>
+inline constexpr bool lane_scalar = false;
 #endif
 
 // The columns of a call by storage slot (a named type's members are in declaration order, its
@@ -163,24 +173,34 @@ constexpr auto columns_by_slot(const Columns<T>& c) {
 
 template <class L, class T>
 RGA_BATCH_INLINE L load(const T* p, std::size_t i) {
-  if constexpr (std::is_same_v<L, T>)
+  if constexpr (std::is_same_v<L, T>) {
     return p[i];
-  else
-    return L(p + i, std::experimental::element_aligned);
+  } else {
+    L v;
+    __builtin_memcpy(&v, p + i, sizeof v);
+    return v;
+  }
 }
 template <class L, class T>
 RGA_BATCH_INLINE void store(const L& v, T* p, std::size_t i) {
   if constexpr (std::is_same_v<L, T>)
     p[i] = v;
   else
-    v.copy_to(p + i, std::experimental::element_aligned);
+    __builtin_memcpy(p + i, &v, sizeof v);
+}
+template <class L, class T>
+RGA_BATCH_INLINE L broadcast(const T& x) {
+  if constexpr (std::is_same_v<L, T>)
+    return x;
+  else
+    return L{} + x;
 }
 
 // Items i .. i + lanes of columns; L is T or a simd vector of T.
 template <class Map, std::size_t Missing, std::size_t Skip, class L, class M, class T, std::size_t N, std::size_t... K>
 RGA_BATCH_INLINE void columns_step(const M& lanes, const slot_columns<const T, N>& in, const slot_columns<T, N>& out,
                                    std::size_t i, std::index_sequence<K...>) {
-  const std::array<L, N> u{(K == Missing ? L(T(1)) : load<L>(in.slot[K], i))...};
+  const std::array<L, N> u{(K == Missing ? broadcast<L>(T(1)) : load<L>(in.slot[K], i))...};
   const auto r = Map::template apply<Missing>(lanes, u);
   ((K != Skip ? store(r[K], out.slot[K], i) : void()), ...);
 }
@@ -198,12 +218,12 @@ void run_columns(const X& x, const slot_columns<const T, N>& in, const slot_colu
   const map f(x);
   const std::size_t n = in.size;
   std::size_t i = 0;
-#if RGA_HAVE_STD_SIMD
-  if constexpr (simd_scalar<T>) {
+#if RGA_HAVE_LANES
+  if constexpr (lane_scalar<T>) {
     using V = lanes_t<T>;
     std::array<V, map::cells> lanes;
-    for (std::size_t c = 0; c < map::cells; ++c) lanes[c] = V(f.m[c]);
-    for (; i + V::size() <= n; i += V::size()) columns_step<map, Missing, Skip, V>(lanes, in, out, i);
+    for (std::size_t c = 0; c < map::cells; ++c) lanes[c] = broadcast<V>(f.m[c]);
+    for (; i + lane_traits<T>::size <= n; i += lane_traits<T>::size) columns_step<map, Missing, Skip, V>(lanes, in, out, i);
   }
 #endif
   for (; i < n; ++i) columns_step<map, Missing, Skip, T>(f.m, in, out, i);
@@ -230,10 +250,67 @@ RGA_BATCH_INLINE void items_step(const M& lanes, const U* in, U* out, std::index
     const auto r = Map::apply(lanes, std::array<L, sizeof...(K)>{get_slot<K>(*in)...});
     ((set_slot<K>(*out) = r[K]), ...);
   } else {
-    const auto r = Map::apply(lanes, std::array<L, sizeof...(K)>{L([&](auto l) { return get_slot<K>(in[l]); })...});
-    for (std::size_t l = 0; l < L::size(); ++l) ((set_slot<K>(out[l]) = r[K][l]), ...);
+    constexpr std::size_t w = sizeof(L) / sizeof(scalar_of<U>);
+    std::array<L, sizeof...(K)> u;
+    for (std::size_t l = 0; l < w; ++l) ((u[K][l] = get_slot<K>(in[l])), ...);
+    const auto r = Map::apply(lanes, u);
+    for (std::size_t l = 0; l < w; ++l) ((set_slot<K>(out[l]) = r[K][l]), ...);
   }
 }
+
+#if RGA_HAVE_LANES
+// Items of four scalars stored back to back (points, planes): a lane vector holds P = W / 4 whole
+// items, and the map is applied in column form, out = Σ_j C_j · (member j of each item spread
+// over its four lanes), with C_j the map's column j repeated P times: four in-register shuffles
+// and four multiply-adds per vector of items, no transposition through memory.
+template <class U>
+constexpr bool is_packed_quad() {
+  using T = scalar_of<U>;
+  if constexpr (lane_scalar<T>)
+    return shape_size(shape_of<U>) == 4 && sizeof(U) == 4 * sizeof(T) && std::is_trivially_copyable_v<U> &&
+           std::is_standard_layout_v<U> && lane_traits<T>::size % 4 == 0;
+  else
+    return false;
+}
+template <class U>
+inline constexpr bool packed_quad = is_packed_quad<U>();
+
+template <class V, std::size_t J, std::size_t... L>
+RGA_BATCH_INLINE V spread(const V& v, std::index_sequence<L...>) {
+  return __builtin_shufflevector(v, v, (L / 4 * 4 + J)...);
+}
+
+template <class Map, class U>
+void run_quads(const Map& f, const U* in, U* out, std::size_t n) {
+  using T = scalar_of<U>;
+  using V = lanes_t<T>;
+  using layout = named_layout<U>;
+  constexpr std::size_t W = lane_traits<T>::size;
+  // column j (operand member j), lane l: the cell from operand member j to result member l % 4
+  std::array<V, 4> col{};
+  for (std::size_t c = 0; c < Map::cells; ++c) {
+    const auto cell = Map::plan::data.cells[c];
+    const std::size_t out_slot = [&] {
+      std::size_t s = 0;
+      while (Map::plan::data.out_begin[s + 1] <= c) ++s;
+      return s;
+    }();
+    const std::size_t j = layout::member_of_slot[cell.in], r = layout::member_of_slot[out_slot];
+    for (std::size_t l = r; l < W; l += 4) col[j][l] = f.m[c];
+  }
+  constexpr auto lanes = std::make_index_sequence<W>{};
+  std::size_t i = 0;
+  for (; i + W / 4 <= n; i += W / 4) {
+    V v;
+    __builtin_memcpy(&v, static_cast<const void*>(in + i), sizeof v);
+    const V r = col[0] * spread<V, 0>(v, lanes) + col[1] * spread<V, 1>(v, lanes) + col[2] * spread<V, 2>(v, lanes) +
+                col[3] * spread<V, 3>(v, lanes);
+    __builtin_memcpy(static_cast<void*>(out + i), &r, sizeof r);
+  }
+  constexpr auto slots = std::make_index_sequence<4>{};
+  for (; i < n; ++i) items_step<Map, T>(f.m, in + i, out + i, slots);
+}
+#endif
 
 template <class X, class U>
 void run_items(const X& x, std::span<const U> in, std::span<U> out) {
@@ -244,12 +321,14 @@ void run_items(const X& x, std::span<const U> in, std::span<U> out) {
   const map f(x);
   const std::size_t n = in.size();
   std::size_t i = 0;
-#if RGA_HAVE_STD_SIMD
-  if constexpr (simd_scalar<T>) {
+#if RGA_HAVE_LANES
+  if constexpr (packed_quad<U>) {
+    return run_quads(f, in.data(), out.data(), n);
+  } else if constexpr (lane_scalar<T>) {
     using V = lanes_t<T>;
     std::array<V, map::cells> lanes;
-    for (std::size_t c = 0; c < map::cells; ++c) lanes[c] = V(f.m[c]);
-    for (; i + V::size() <= n; i += V::size()) items_step<map, V>(lanes, in.data() + i, out.data() + i, slots);
+    for (std::size_t c = 0; c < map::cells; ++c) lanes[c] = broadcast<V>(f.m[c]);
+    for (; i + lane_traits<T>::size <= n; i += lane_traits<T>::size) items_step<map, V>(lanes, in.data() + i, out.data() + i, slots);
   }
 #endif
   for (; i < n; ++i) items_step<map, T>(f.m, in.data() + i, out.data() + i, slots);
