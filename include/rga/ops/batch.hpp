@@ -88,18 +88,24 @@ struct linear_map {
 
   // One result slot from operand lanes u (anything with * and +: a scalar or a simd vector). The
   // operand slot One, if any, is known to hold 1, so its cells are added without a multiply.
+  // Each multiply-add is one expression, so that compilers contract it to an FMA where allowed
+  // (Clang contracts only within an expression).
   template <std::size_t One, std::size_t C, class L, class M>
-  RGA_BATCH_INLINE static L term(const M& lanes, const std::array<L, in_size>& u) {
+  RGA_BATCH_INLINE static void add_term(L& acc, const M& lanes, const std::array<L, in_size>& u) {
     if constexpr (plan::data.cells[C].in == One)
-      return lanes[C];
+      acc = acc + lanes[C];
     else
-      return lanes[C] * u[plan::data.cells[C].in];
+      acc = acc + lanes[C] * u[plan::data.cells[C].in];
   }
   template <std::size_t One, std::size_t S, class L, class M, std::size_t... K>
   RGA_BATCH_INLINE static L row(const M& lanes, const std::array<L, in_size>& u, std::index_sequence<K...>) {
     constexpr std::size_t b = plan::data.out_begin[S];
-    L acc = term<One, b>(lanes, u);
-    ((acc = acc + term<One, b + 1 + K>(lanes, u)), ...);
+    L acc;
+    if constexpr (plan::data.cells[b].in == One)
+      acc = lanes[b];
+    else
+      acc = lanes[b] * u[plan::data.cells[b].in];
+    (add_term<One, b + 1 + K>(acc, lanes, u), ...);
     return acc;
   }
   template <std::size_t One, class L, class M, std::size_t... S>
@@ -198,14 +204,14 @@ RGA_BATCH_INLINE L broadcast(const T& x) {
 
 // Items i .. i + lanes of columns; L is T or a simd vector of T.
 template <class Map, std::size_t Missing, std::size_t Skip, class L, class M, class T, std::size_t N, std::size_t... K>
-RGA_BATCH_INLINE void columns_step(const M& lanes, const slot_columns<const T, N>& in, const slot_columns<T, N>& out,
+RGA_BATCH_INLINE void columns_step(const M& lanes, const std::array<const T*, N>& in, const std::array<T*, N>& out,
                                    std::size_t i, std::index_sequence<K...>) {
-  const std::array<L, N> u{(K == Missing ? broadcast<L>(T(1)) : load<L>(in.slot[K], i))...};
+  const std::array<L, N> u{(K == Missing ? broadcast<L>(T(1)) : load<L>(in[K], i))...};
   const auto r = Map::template apply<Missing>(lanes, u);
-  ((K != Skip ? store(r[K], out.slot[K], i) : void()), ...);
+  ((K != Skip ? store(r[K], out[K], i) : void()), ...);
 }
 template <class Map, std::size_t Missing, std::size_t Skip, class L, class M, class T, std::size_t N>
-RGA_BATCH_INLINE void columns_step(const M& lanes, const slot_columns<const T, N>& in, const slot_columns<T, N>& out,
+RGA_BATCH_INLINE void columns_step(const M& lanes, const std::array<const T*, N>& in, const std::array<T*, N>& out,
                                    std::size_t i) {
   columns_step<Map, Missing, Skip, L>(lanes, in, out, i, std::make_index_sequence<N>{});
 }
@@ -213,17 +219,27 @@ RGA_BATCH_INLINE void columns_step(const M& lanes, const slot_columns<const T, N
 // Missing: the slot of a missing input column (read as 1), Skip: the slot of an output column not
 // written; N for none. Both are template parameters so that the loop has no per-item branch.
 template <class X, shape_t SU, std::size_t Missing, std::size_t Skip, class T, std::size_t N>
-void run_columns(const X& x, const slot_columns<const T, N>& in, const slot_columns<T, N>& out) {
+void run_columns(const X& x, const slot_columns<const T, N>& columns_in, const slot_columns<T, N>& columns_out) {
   using map = linear_map<X, SU>;
   const map f(x);
-  const std::size_t n = in.size;
+  const std::size_t n = columns_in.size;
+  // Local copies: the stores (memcpy, which may alias anything) cannot change them, so the
+  // compiler keeps the pointers in registers instead of reloading them for every vector.
+  const std::array<const T*, N> in = columns_in.slot;
+  const std::array<T*, N> out = columns_out.slot;
   std::size_t i = 0;
 #if RGA_HAVE_LANES
   if constexpr (lane_scalar<T>) {
     using V = lanes_t<T>;
     std::array<V, map::cells> lanes;
     for (std::size_t c = 0; c < map::cells; ++c) lanes[c] = broadcast<V>(f.m[c]);
-    for (; i + lane_traits<T>::size <= n; i += lane_traits<T>::size) columns_step<map, Missing, Skip, V>(lanes, in, out, i);
+    constexpr std::size_t w = lane_traits<T>::size;
+    // two vectors per iteration: independent chains for the multiply-add pipelines
+    for (; i + 2 * w <= n; i += 2 * w) {
+      columns_step<map, Missing, Skip, V>(lanes, in, out, i);
+      columns_step<map, Missing, Skip, V>(lanes, in, out, i + w);
+    }
+    for (; i + w <= n; i += w) columns_step<map, Missing, Skip, V>(lanes, in, out, i);
   }
 #endif
   for (; i < n; ++i) columns_step<map, Missing, Skip, T>(f.m, in, out, i);
