@@ -1,0 +1,302 @@
+// Transforming points, lines and planes by one unit motor, per item over arrays of N:
+// rga's single-item transform and sandwich in a loop, the talk's hand formulas, 3×4 matrices on
+// AoS and SoA points, plain copies (the memory baselines) and rga's batch transform.
+#include <cstring>
+#include <memory>
+#include <span>
+#include <string>
+
+#include "common.hpp"
+
+#if __has_include(<rga/ops/batch.hpp>)
+#include <rga/ops/batch.hpp>
+#define RGA_BENCH_HAVE_BATCH 1
+#else
+#define RGA_BENCH_HAVE_BATCH 0
+#endif
+
+namespace {
+
+using bench::each;
+using bench::run_items;
+
+// One data set is alive at a time (the 8M-item ones take up to 1.5 GB): the benchmarks are
+// registered grouped by (kind, type, N), so consecutive ones share it and it is rebuilt only when
+// the group changes.
+std::string current_key;
+std::shared_ptr<void> current_data;
+
+template <class D>
+D& dataset(const std::string& key, std::size_t n) {
+  if (key != current_key || !current_data) {
+    current_data.reset();
+    current_data = std::make_shared<D>(n);
+    current_key = key;
+  }
+  return *static_cast<D*>(current_data.get());
+}
+
+// The same motor for every benchmark of a type (seeded), and unit-weight random points, lines
+// through two random points, random planes.
+template <class T>
+rga::motor<T> the_motor() {
+  bench::rng r(7);
+  return bench::random_motor<T>(r);
+}
+
+template <class T>
+struct point_data {
+  rga::motor<T> q = the_motor<T>();
+  bench::vec<rga::point<T>> in, out;
+  bench::vec<hand::point<T>> hin, hout;
+  bench::vec<T> x, y, z, xo, yo, zo;
+  explicit point_data(std::size_t n) : in(n), out(n), hin(n), hout(n), x(n), y(n), z(n), xo(n), yo(n), zo(n) {
+    bench::rng r(11);
+    for (std::size_t i = 0; i < n; ++i) {
+      in[i] = bench::random_point<T>(r);
+      hin[i] = bench::to_hand(in[i]);
+      x[i] = in[i].x;
+      y[i] = in[i].y;
+      z[i] = in[i].z;
+    }
+  }
+};
+
+template <class T, class Named, class Hand>
+struct flat_data {
+  rga::motor<T> q = the_motor<T>();
+  bench::vec<Named> in, out;
+  bench::vec<Hand> hin, hout;
+  template <class Gen>
+  flat_data(std::size_t n, Gen gen) : in(n), out(n), hin(n), hout(n) {
+    bench::rng r(13);
+    for (std::size_t i = 0; i < n; ++i) {
+      in[i] = gen(r);
+      hin[i] = bench::to_hand(in[i]);
+    }
+  }
+};
+template <class T>
+struct line_data : flat_data<T, rga::line<T>, hand::line<T>> {
+  explicit line_data(std::size_t n) : flat_data<T, rga::line<T>, hand::line<T>>(n, bench::random_line<T>) {}
+};
+template <class T>
+struct plane_data : flat_data<T, rga::plane<T>, hand::plane<T>> {
+  explicit plane_data(std::size_t n) : flat_data<T, rga::plane<T>, hand::plane<T>>(n, bench::random_plane<T>) {}
+};
+
+// ---- points --------------------------------------------------------------------------------
+
+template <class T>
+void register_points(std::size_t n) {
+  const char* t = bench::type_name<T>();
+  const std::string key = bench::name("point", "data", t, n);
+  const double min_time = n == bench::large_n ? bench::large_min_time : 0.0;
+  constexpr std::size_t aos_bytes = 2 * sizeof(rga::point<T>), soa_bytes = 6 * sizeof(T);
+  auto reg = [&](const char* variant, auto body) {
+    auto* b = benchmark::RegisterBenchmark(bench::name("point", variant, t, n).c_str(),
+                                           [key, n, body](benchmark::State& st) { body(st, dataset<point_data<T>>(key, n), n); });
+    if (min_time > 0) b->MinTime(min_time);
+  };
+  reg("rga_transform", [](benchmark::State& st, point_data<T>& d, std::size_t n) {
+    const rga::motor<T> q = d.q;
+    run_items(st, n, aos_bytes, [&] {
+      each(d.in.data(), d.out.data(), n, [q](const rga::point<T>& p) { return rga::transform(q, p); });
+    });
+  });
+  reg("rga_sandwich", [](benchmark::State& st, point_data<T>& d, std::size_t n) {
+    const rga::motor<T> q = d.q;
+    run_items(st, n, aos_bytes, [&] {
+      each(d.in.data(), d.out.data(), n, [q](const rga::point<T>& p) { return rga::point<T>(rga::sandwich(q, p)); });
+    });
+  });
+  reg("hand", [](benchmark::State& st, point_data<T>& d, std::size_t n) {
+    const hand::motor<T> q = bench::to_hand(d.q);
+    run_items(st, n, aos_bytes, [&] {
+      each(d.hin.data(), d.hout.data(), n, [q](const hand::point<T>& p) { return hand::transform(q, p); });
+    });
+  });
+  reg("matrix_aos", [](benchmark::State& st, point_data<T>& d, std::size_t n) {
+    rga::motor<T> q = d.q;
+    run_items(st, n, aos_bytes, [&] {
+      benchmark::DoNotOptimize(q);
+      const hand::mat34<T> m = bench::to_mat34(rga::to_matrix(q));
+      each(d.hin.data(), d.hout.data(), n, [m](const hand::point<T>& p) { return hand::apply(m, p); });
+    });
+  });
+  reg("matrix_soa", [](benchmark::State& st, point_data<T>& d, std::size_t n) {
+    rga::motor<T> q = d.q;
+    run_items(st, n, soa_bytes, [&] {
+      benchmark::DoNotOptimize(q);
+      const hand::mat34<T> m = bench::to_mat34(rga::to_matrix(q));
+      hand::apply_soa(m, d.x.data(), d.y.data(), d.z.data(), d.xo.data(), d.yo.data(), d.zo.data(), n);
+    });
+  });
+  reg("copy_soa", [](benchmark::State& st, point_data<T>& d, std::size_t n) {
+    run_items(st, n, soa_bytes, [&] {
+      hand::copy_soa(d.x.data(), d.y.data(), d.z.data(), d.xo.data(), d.yo.data(), d.zo.data(), n);
+    });
+  });
+  reg("copy_aos", [](benchmark::State& st, point_data<T>& d, std::size_t n) {
+    run_items(st, n, aos_bytes, [&] { std::memcpy(d.out.data(), d.in.data(), n * sizeof(rga::point<T>)); });
+  });
+#if RGA_BENCH_HAVE_BATCH
+  reg("batch_aos", [](benchmark::State& st, point_data<T>& d, std::size_t n) {
+    rga::motor<T> q = d.q;
+    run_items(st, n, aos_bytes, [&] {
+      benchmark::DoNotOptimize(q);
+      rga::transform(q, std::span<const rga::point<T>>(d.in), std::span<rga::point<T>>(d.out));
+    });
+  });
+  reg("batch_soa", [](benchmark::State& st, point_data<T>& d, std::size_t n) {
+    rga::motor<T> q = d.q;
+    run_items(st, n, soa_bytes, [&] {
+      benchmark::DoNotOptimize(q);
+      rga::transform(q, rga::point_columns<const T>{d.x, d.y, d.z, {}}, rga::point_columns<T>{d.xo, d.yo, d.zo, {}});
+    });
+  });
+#endif
+}
+
+// ---- lines and planes ----------------------------------------------------------------------
+
+template <class T, class Data, class Named>
+void register_flat(const char* kind, std::size_t n) {
+  const char* t = bench::type_name<T>();
+  const std::string key = bench::name(kind, "data", t, n);
+  const double min_time = n == bench::large_n ? bench::large_min_time : 0.0;
+  constexpr std::size_t bytes = 2 * sizeof(Named);
+  auto reg = [&](const char* variant, auto body) {
+    auto* b = benchmark::RegisterBenchmark(bench::name(kind, variant, t, n).c_str(),
+                                           [key, n, body](benchmark::State& st) { body(st, dataset<Data>(key, n), n); });
+    if (min_time > 0) b->MinTime(min_time);
+  };
+  reg("rga_transform", [](benchmark::State& st, Data& d, std::size_t n) {
+    const rga::motor<T> q = d.q;
+    run_items(st, n, bytes, [&] { each(d.in.data(), d.out.data(), n, [q](const Named& x) { return rga::transform(q, x); }); });
+  });
+  reg("rga_sandwich", [](benchmark::State& st, Data& d, std::size_t n) {
+    const rga::motor<T> q = d.q;
+    run_items(st, n, bytes,
+              [&] { each(d.in.data(), d.out.data(), n, [q](const Named& x) { return Named(rga::sandwich(q, x)); }); });
+  });
+  reg("hand", [](benchmark::State& st, Data& d, std::size_t n) {
+    const hand::motor<T> q = bench::to_hand(d.q);
+    run_items(st, n, bytes, [&] {
+      each(d.hin.data(), d.hout.data(), n, [q](const auto& x) { return hand::transform(q, x); });
+    });
+  });
+  reg("copy_aos", [](benchmark::State& st, Data& d, std::size_t n) {
+    run_items(st, n, bytes, [&] { std::memcpy(d.out.data(), d.in.data(), n * sizeof(Named)); });
+  });
+#if RGA_BENCH_HAVE_BATCH
+  reg("batch_aos", [](benchmark::State& st, Data& d, std::size_t n) {
+    rga::motor<T> q = d.q;
+    run_items(st, n, bytes, [&] {
+      benchmark::DoNotOptimize(q);
+      rga::transform(q, std::span<const Named>(d.in), std::span<Named>(d.out));
+    });
+  });
+#endif
+}
+
+template <class T>
+void register_all_for() {
+  for (std::size_t n : {bench::small_n, bench::large_n}) register_points<T>(n);
+}
+template <class T>
+void register_lines_planes_for() {
+  for (std::size_t n : {bench::small_n, bench::large_n})
+    register_flat<T, line_data<T>, rga::line<T>>("line", n);
+  for (std::size_t n : {bench::small_n, bench::large_n})
+    register_flat<T, plane_data<T>, rga::plane<T>>("plane", n);
+}
+
+const bool registered = [] {
+  register_all_for<float>();
+  register_all_for<double>();
+  register_lines_planes_for<float>();
+  register_lines_planes_for<double>();
+  return true;
+}();
+
+}  // namespace
+
+namespace bench {
+
+bool have_batch() { return RGA_BENCH_HAVE_BATCH != 0; }
+
+namespace {
+
+// Every per-item variant against rga::transform, on random unit motors and random operands.
+template <class T>
+void check_transform_for() {
+  const char* t = type_name<T>();
+  rng r(3);
+  constexpr std::size_t n = 64;  // operands per motor (odd tails of the batch loops included below)
+  for (int trial = 0; trial < 50; ++trial) {
+    const rga::motor<T> q = trial == 0 ? the_motor<T>() : random_motor<T>(r);
+    const hand::motor<T> hq = to_hand(q);
+    const hand::mat34<T> m = to_mat34(rga::to_matrix(q));
+    bench::vec<rga::point<T>> ps(n), pb(n);
+    bench::vec<rga::line<T>> ls(n), lb(n);
+    bench::vec<rga::plane<T>> gs(n), gb(n);
+    bench::vec<T> x(n), y(n), z(n), xo(n), yo(n), zo(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      ps[i] = random_point<T>(r);
+      ls[i] = random_line<T>(r);
+      gs[i] = random_plane<T>(r);
+      x[i] = ps[i].x, y[i] = ps[i].y, z[i] = ps[i].z;
+    }
+    hand::apply_soa(m, x.data(), y.data(), z.data(), xo.data(), yo.data(), zo.data(), n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto want_p = comps(to_hand(rga::transform(q, ps[i])));
+      expect_close("hand point formula vs rga::transform", t, comps(hand::transform(hq, to_hand(ps[i]))), want_p);
+      expect_close("rga::sandwich vs rga::transform (point)", t, comps(to_hand(rga::point<T>(rga::sandwich(q, ps[i])))),
+                   want_p);
+      expect_close("3x4 matrix (AoS) vs rga::transform", t, comps(hand::apply(m, to_hand(ps[i]))), want_p);
+      expect_close("3x4 matrix (SoA) vs rga::transform", t, std::array<T, 4>{xo[i], yo[i], zo[i], T(1)}, want_p);
+      const auto want_l = comps(to_hand(rga::transform(q, ls[i])));
+      expect_close("hand line formula vs rga::transform", t, comps(hand::transform(hq, to_hand(ls[i]))), want_l);
+      expect_close("rga::sandwich vs rga::transform (line)", t, comps(to_hand(rga::line<T>(rga::sandwich(q, ls[i])))),
+                   want_l);
+      const auto want_g = comps(to_hand(rga::transform(q, gs[i])));
+      expect_close("hand plane formula vs rga::transform", t, comps(hand::transform(hq, to_hand(gs[i]))), want_g);
+      expect_close("rga::sandwich vs rga::transform (plane)", t,
+                   comps(to_hand(rga::plane<T>(rga::sandwich(q, gs[i])))), want_g);
+    }
+#if RGA_BENCH_HAVE_BATCH
+    // The batch paths on a length that is not a multiple of any vector width.
+    const std::size_t k = n - 3 - std::size_t(trial % 8);
+    rga::transform(q, std::span<const rga::point<T>>(ps.data(), k), std::span<rga::point<T>>(pb.data(), k));
+    rga::transform(q, std::span<const rga::line<T>>(ls.data(), k), std::span<rga::line<T>>(lb.data(), k));
+    rga::transform(q, std::span<const rga::plane<T>>(gs.data(), k), std::span<rga::plane<T>>(gb.data(), k));
+    std::fill(xo.begin(), xo.end(), T(0));
+    std::fill(yo.begin(), yo.end(), T(0));
+    std::fill(zo.begin(), zo.end(), T(0));
+    rga::transform(q, rga::point_columns<const T>{std::span<const T>(x.data(), k), std::span<const T>(y.data(), k),
+                                                  std::span<const T>(z.data(), k), {}},
+                   rga::point_columns<T>{std::span<T>(xo.data(), k), std::span<T>(yo.data(), k),
+                                         std::span<T>(zo.data(), k), {}});
+    for (std::size_t i = 0; i < k; ++i) {
+      const auto want_p = comps(to_hand(rga::transform(q, ps[i])));
+      expect_close("rga batch transform (point AoS) vs rga::transform", t, comps(to_hand(pb[i])), want_p);
+      expect_close("rga batch transform (point SoA) vs rga::transform", t, std::array<T, 4>{xo[i], yo[i], zo[i], T(1)},
+                   want_p);
+      expect_close("rga batch transform (line AoS) vs rga::transform", t, comps(to_hand(lb[i])),
+                   comps(to_hand(rga::transform(q, ls[i]))));
+      expect_close("rga batch transform (plane AoS) vs rga::transform", t, comps(to_hand(gb[i])),
+                   comps(to_hand(rga::transform(q, gs[i]))));
+    }
+#endif
+  }
+}
+
+}  // namespace
+
+void self_check_transform() {
+  check_transform_for<float>();
+  check_transform_for<double>();
+}
+
+}  // namespace bench
