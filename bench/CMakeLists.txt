@@ -8,10 +8,6 @@ file(GLOB rga_bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(rga_bench_sources)
   add_executable(rga_bench ${rga_bench_sources})
   target_link_libraries(rga_bench PRIVATE rga_test_support benchmark::benchmark)
-  # g++ 12 at -O3 -march=native reports -Wmaybe-uninitialized inside include/rga/ops/batch.hpp
-  # (items_step fills its lane arrays lane by lane); kept visible as a warning, not an error,
-  # so the benchmark still builds.
-  target_compile_options(rga_bench PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-error=maybe-uninitialized>)
 else()
   message(STATUS "rga: no bench/*.cpp yet, rga_bench not defined")
 endif()

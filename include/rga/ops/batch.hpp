@@ -267,7 +267,7 @@ RGA_BATCH_INLINE void items_step(const M& lanes, const U* in, U* out, std::index
     ((set_slot<K>(*out) = r[K]), ...);
   } else {
     constexpr std::size_t w = sizeof(L) / sizeof(scalar_of<U>);
-    std::array<L, sizeof...(K)> u;
+    std::array<L, sizeof...(K)> u{};
     for (std::size_t l = 0; l < w; ++l) ((u[K][l] = get_slot<K>(in[l])), ...);
     const auto r = Map::apply(lanes, u);
     for (std::size_t l = 0; l < w; ++l) ((set_slot<K>(out[l]) = r[K][l]), ...);
@@ -328,6 +328,111 @@ void run_quads(const Map& f, const U* in, U* out, std::size_t n) {
 }
 #endif
 
+// Other items whose N scalars are stored back to back (lines): W items are N lane vectors of raw
+// memory. Member K of item l is scalar N l + K, lane (N l + K) % W of raw vector (N l + K) / W;
+// u[K] is gathered by merging the raw vectors one two-source shuffle at a time, and the results
+// are interleaved back the same way (shuffles whose lanes all stay put are dropped by the
+// compiler). About N² shuffles per W items instead of N W scalar moves through memory.
+template <class U, std::size_t N = shape_size(shape_of<U>)>
+constexpr bool is_packed() {
+  using T = scalar_of<U>;
+  if constexpr (lane_scalar<T>)
+    return sizeof(U) == N * sizeof(T) && std::is_trivially_copyable_v<U> && std::is_standard_layout_v<U>;
+  else
+    return false;
+}
+
+// Lane L of u[K] is scalar N L + K: source vector (N L + K) / W, lane (N L + K) % W. The first
+// step combines raw vectors 0 and 1, each later one merges raw vector R into the lanes it holds.
+template <std::size_t N, std::size_t W, std::size_t K, std::size_t L>
+constexpr std::size_t member_source = (N * L + K) / W;
+template <std::size_t N, std::size_t W, std::size_t K, std::size_t L>
+constexpr std::size_t member_lane = (N * L + K) % W;
+// Lane J of raw output vector R is member (R W + J) % N of item (R W + J) / N.
+template <std::size_t N, std::size_t W, std::size_t R, std::size_t J>
+constexpr std::size_t raw_member = (R * W + J) % N;
+template <std::size_t N, std::size_t W, std::size_t R, std::size_t J>
+constexpr std::size_t raw_item = (R * W + J) / N;
+
+// GCC 12 miscompiles some one-source shuffles of 8 doubles with AVX-512
+// (__builtin_shufflevector(v, v, 0, 1, 7, 3, 4, 5, 6, 7) becomes an in-lane vpermilpd), and it
+// folds chains of two-source shuffles into such one-source ones. So every shuffle here has two
+// different sources, and with AVX-512 an empty asm between the steps keeps each one as written
+// (elsewhere the asm would only stop GCC from combining shuffles that it combines correctly).
+template <class V>
+RGA_BATCH_INLINE void keep_shuffle([[maybe_unused]] V& v) {
+#if defined(__GNUC__) && !defined(__clang__) && defined(__AVX512F__)
+  asm("" : "+v"(v));
+#endif
+}
+
+template <class V, std::size_t N, std::size_t W, std::size_t K, std::size_t... L>
+RGA_BATCH_INLINE V gather_first(const V& raw0, const V& raw1, std::index_sequence<L...>) {
+  return __builtin_shufflevector(
+      raw0, raw1,
+      (member_source<N, W, K, L> == 0   ? member_lane<N, W, K, L>
+       : member_source<N, W, K, L> == 1 ? W + member_lane<N, W, K, L>
+                                        : 0)...);
+}
+template <class V, std::size_t N, std::size_t W, std::size_t K, std::size_t R, std::size_t... L>
+RGA_BATCH_INLINE V gather_more(const V& acc, const V& raw, std::index_sequence<L...>) {
+  return __builtin_shufflevector(acc, raw, (member_source<N, W, K, L> == R ? W + member_lane<N, W, K, L> : L)...);
+}
+template <class V, std::size_t N, std::size_t W, std::size_t K, std::size_t... R>
+RGA_BATCH_INLINE V gather_member(const std::array<V, N>& raw, std::index_sequence<R...>) {
+  constexpr auto lanes = std::make_index_sequence<W>{};
+  V acc = gather_first<V, N, W, K>(raw[0], raw[1], lanes);
+  keep_shuffle(acc);
+  ((acc = gather_more<V, N, W, K, R + 2>(acc, raw[R + 2], lanes), keep_shuffle(acc)), ...);
+  return acc;
+}
+
+template <class V, std::size_t N, std::size_t W, std::size_t R, std::size_t... J>
+RGA_BATCH_INLINE V scatter_first(const V& m0, const V& m1, std::index_sequence<J...>) {
+  return __builtin_shufflevector(m0, m1,
+                                 (raw_member<N, W, R, J> == 0   ? raw_item<N, W, R, J>
+                                  : raw_member<N, W, R, J> == 1 ? W + raw_item<N, W, R, J>
+                                                                : 0)...);
+}
+template <class V, std::size_t N, std::size_t W, std::size_t R, std::size_t K, std::size_t... J>
+RGA_BATCH_INLINE V scatter_more(const V& acc, const V& member, std::index_sequence<J...>) {
+  return __builtin_shufflevector(acc, member, (raw_member<N, W, R, J> == K ? W + raw_item<N, W, R, J> : J)...);
+}
+template <class V, std::size_t N, std::size_t W, std::size_t R, std::size_t... K>
+RGA_BATCH_INLINE V scatter_raw(const std::array<V, N>& members, std::index_sequence<K...>) {
+  constexpr auto lanes = std::make_index_sequence<W>{};
+  V acc = scatter_first<V, N, W, R>(members[0], members[1], lanes);
+  keep_shuffle(acc);
+  ((acc = scatter_more<V, N, W, R, K + 2>(acc, members[K + 2], lanes), keep_shuffle(acc)), ...);
+  return acc;
+}
+
+template <class Map, class U, std::size_t... K>
+void run_packed(const Map& f, const U* in, U* out, std::size_t n, std::index_sequence<K...> slots) {
+  using T = scalar_of<U>;
+  using V = lanes_t<T>;
+  using layout = named_layout<U>;
+  constexpr std::size_t N = sizeof...(K), W = lane_traits<T>::size;
+  static_assert(N >= 2);
+  constexpr auto rest = std::make_index_sequence<N - 2>{};  // sources after the first two
+  std::array<V, Map::cells> lanes;
+  for (std::size_t c = 0; c < Map::cells; ++c) lanes[c] = broadcast<V>(f.m[c]);
+  std::size_t i = 0;
+  for (; i + W <= n; i += W) {
+    std::array<V, N> raw;
+    __builtin_memcpy(static_cast<void*>(raw.data()), static_cast<const void*>(in + i), sizeof raw);
+    // members (declaration order = memory order) -> slots (basis order) and back
+    const std::array<V, N> by_member{gather_member<V, N, W, K>(raw, rest)...};
+    const std::array<V, N> u{by_member[layout::member_of_slot[K]]...};
+    const auto r = Map::apply(lanes, u);
+    std::array<V, N> result_member;
+    ((result_member[layout::member_of_slot[K]] = r[K]), ...);
+    const std::array<V, N> back{scatter_raw<V, N, W, K>(result_member, rest)...};
+    __builtin_memcpy(static_cast<void*>(out + i), static_cast<const void*>(back.data()), sizeof back);
+  }
+  for (; i < n; ++i) items_step<Map, T>(f.m, in + i, out + i, slots);
+}
+
 template <class X, class U>
 void run_items(const X& x, std::span<const U> in, std::span<U> out) {
   constexpr shape_t SU = shape_of<U>;
@@ -340,6 +445,8 @@ void run_items(const X& x, std::span<const U> in, std::span<U> out) {
 #if RGA_HAVE_LANES
   if constexpr (packed_quad<U>) {
     return run_quads(f, in.data(), out.data(), n);
+  } else if constexpr (is_packed<U>()) {
+    return run_packed(f, in.data(), out.data(), n, slots);
   } else if constexpr (lane_scalar<T>) {
     using V = lanes_t<T>;
     std::array<V, map::cells> lanes;
