@@ -28,18 +28,11 @@
 #include <type_traits>
 #include <utility>
 
+#include "../core/inline.hpp"
 #include "../core/precondition.hpp"
 #include "../expr/sandwich.hpp"
 #include "../reflect/describe.hpp"
 #include "../rigid3/types.hpp"
-
-// The per-item kernel is inlined into its loop even at -O2, where GCC's heuristics would otherwise
-// leave a call per item.
-#if defined(__GNUC__) || defined(__clang__)
-#define RGA_BATCH_INLINE [[gnu::always_inline]] inline
-#else
-#define RGA_BATCH_INLINE inline
-#endif
 
 namespace rga {
 
@@ -91,14 +84,14 @@ struct linear_map {
   // Each multiply-add is one expression, so that compilers contract it to an FMA where allowed
   // (Clang contracts only within an expression).
   template <std::size_t One, std::size_t C, class L, class M>
-  RGA_BATCH_INLINE static void add_term(L& acc, const M& lanes, const std::array<L, in_size>& u) {
+  RGA_ALWAYS_INLINE static void add_term(L& acc, const M& lanes, const std::array<L, in_size>& u) {
     if constexpr (plan::data.cells[C].in == One)
       acc = acc + lanes[C];
     else
       acc = acc + lanes[C] * u[plan::data.cells[C].in];
   }
   template <std::size_t One, std::size_t S, class L, class M, std::size_t... K>
-  RGA_BATCH_INLINE static L row(const M& lanes, const std::array<L, in_size>& u, std::index_sequence<K...>) {
+  RGA_ALWAYS_INLINE static L row(const M& lanes, const std::array<L, in_size>& u, std::index_sequence<K...>) {
     constexpr std::size_t b = plan::data.out_begin[S];
     L acc;
     if constexpr (plan::data.cells[b].in == One)
@@ -109,12 +102,12 @@ struct linear_map {
     return acc;
   }
   template <std::size_t One, class L, class M, std::size_t... S>
-  RGA_BATCH_INLINE static std::array<L, out_size> apply(const M& lanes, const std::array<L, in_size>& u,
+  RGA_ALWAYS_INLINE static std::array<L, out_size> apply(const M& lanes, const std::array<L, in_size>& u,
                                                         std::index_sequence<S...>) {
     return {row<One, S>(lanes, u, std::make_index_sequence<plan::data.out_begin[S + 1] - plan::data.out_begin[S] - 1>{})...};
   }
   template <std::size_t One = in_size, class L, class M>
-  RGA_BATCH_INLINE static std::array<L, out_size> apply(const M& lanes, const std::array<L, in_size>& u) {
+  RGA_ALWAYS_INLINE static std::array<L, out_size> apply(const M& lanes, const std::array<L, in_size>& u) {
     return apply<One>(lanes, u, std::make_index_sequence<out_size>{});
   }
 };
@@ -178,7 +171,7 @@ constexpr auto columns_by_slot(const Columns<T>& c) {
 }
 
 template <class L, class T>
-RGA_BATCH_INLINE L load(const T* p, std::size_t i) {
+RGA_ALWAYS_INLINE L load(const T* p, std::size_t i) {
   if constexpr (std::is_same_v<L, T>) {
     return p[i];
   } else {
@@ -188,14 +181,14 @@ RGA_BATCH_INLINE L load(const T* p, std::size_t i) {
   }
 }
 template <class L, class T>
-RGA_BATCH_INLINE void store(const L& v, T* p, std::size_t i) {
+RGA_ALWAYS_INLINE void store(const L& v, T* p, std::size_t i) {
   if constexpr (std::is_same_v<L, T>)
     p[i] = v;
   else
     __builtin_memcpy(p + i, &v, sizeof v);
 }
 template <class L, class T>
-RGA_BATCH_INLINE L broadcast(const T& x) {
+RGA_ALWAYS_INLINE L broadcast(const T& x) {
   if constexpr (std::is_same_v<L, T>)
     return x;
   else
@@ -204,14 +197,14 @@ RGA_BATCH_INLINE L broadcast(const T& x) {
 
 // Items i .. i + lanes of columns; L is T or a simd vector of T.
 template <class Map, std::size_t Missing, std::size_t Skip, class L, class M, class T, std::size_t N, std::size_t... K>
-RGA_BATCH_INLINE void columns_step(const M& lanes, const std::array<const T*, N>& in, const std::array<T*, N>& out,
+RGA_ALWAYS_INLINE void columns_step(const M& lanes, const std::array<const T*, N>& in, const std::array<T*, N>& out,
                                    std::size_t i, std::index_sequence<K...>) {
   const std::array<L, N> u{(K == Missing ? broadcast<L>(T(1)) : load<L>(in[K], i))...};
   const auto r = Map::template apply<Missing>(lanes, u);
   ((K != Skip ? store(r[K], out[K], i) : void()), ...);
 }
 template <class Map, std::size_t Missing, std::size_t Skip, class L, class M, class T, std::size_t N>
-RGA_BATCH_INLINE void columns_step(const M& lanes, const std::array<const T*, N>& in, const std::array<T*, N>& out,
+RGA_ALWAYS_INLINE void columns_step(const M& lanes, const std::array<const T*, N>& in, const std::array<T*, N>& out,
                                    std::size_t i) {
   columns_step<Map, Missing, Skip, L>(lanes, in, out, i, std::make_index_sequence<N>{});
 }
@@ -261,7 +254,7 @@ void run_columns(const X& x, const slot_columns<const T, N>& in, const slot_colu
 
 // Items i .. i + lanes of an array: slot K of each item into lane l of u[K], and back.
 template <class Map, class L, class M, class U, std::size_t... K>
-RGA_BATCH_INLINE void items_step(const M& lanes, const U* in, U* out, std::index_sequence<K...>) {
+RGA_ALWAYS_INLINE void items_step(const M& lanes, const U* in, U* out, std::index_sequence<K...>) {
   if constexpr (std::is_same_v<L, scalar_of<U>>) {
     const auto r = Map::apply(lanes, std::array<L, sizeof...(K)>{get_slot<K>(*in)...});
     ((set_slot<K>(*out) = r[K]), ...);
@@ -292,7 +285,7 @@ template <class U>
 inline constexpr bool packed_quad = is_packed_quad<U>();
 
 template <class V, std::size_t J, std::size_t... L>
-RGA_BATCH_INLINE V spread(const V& v, std::index_sequence<L...>) {
+RGA_ALWAYS_INLINE V spread(const V& v, std::index_sequence<L...>) {
   return __builtin_shufflevector(v, v, (L / 4 * 4 + J)...);
 }
 
@@ -360,14 +353,14 @@ constexpr std::size_t raw_item = (R * W + J) / N;
 // different sources, and with AVX-512 an empty asm between the steps keeps each one as written
 // (elsewhere the asm would only stop GCC from combining shuffles that it combines correctly).
 template <class V>
-RGA_BATCH_INLINE void keep_shuffle([[maybe_unused]] V& v) {
+RGA_ALWAYS_INLINE void keep_shuffle([[maybe_unused]] V& v) {
 #if defined(__GNUC__) && !defined(__clang__) && defined(__AVX512F__)
   asm("" : "+v"(v));
 #endif
 }
 
 template <class V, std::size_t N, std::size_t W, std::size_t K, std::size_t... L>
-RGA_BATCH_INLINE V gather_first(const V& raw0, const V& raw1, std::index_sequence<L...>) {
+RGA_ALWAYS_INLINE V gather_first(const V& raw0, const V& raw1, std::index_sequence<L...>) {
   return __builtin_shufflevector(
       raw0, raw1,
       (member_source<N, W, K, L> == 0   ? member_lane<N, W, K, L>
@@ -375,11 +368,11 @@ RGA_BATCH_INLINE V gather_first(const V& raw0, const V& raw1, std::index_sequenc
                                         : 0)...);
 }
 template <class V, std::size_t N, std::size_t W, std::size_t K, std::size_t R, std::size_t... L>
-RGA_BATCH_INLINE V gather_more(const V& acc, const V& raw, std::index_sequence<L...>) {
+RGA_ALWAYS_INLINE V gather_more(const V& acc, const V& raw, std::index_sequence<L...>) {
   return __builtin_shufflevector(acc, raw, (member_source<N, W, K, L> == R ? W + member_lane<N, W, K, L> : L)...);
 }
 template <class V, std::size_t N, std::size_t W, std::size_t K, std::size_t... R>
-RGA_BATCH_INLINE V gather_member(const std::array<V, N>& raw, std::index_sequence<R...>) {
+RGA_ALWAYS_INLINE V gather_member(const std::array<V, N>& raw, std::index_sequence<R...>) {
   constexpr auto lanes = std::make_index_sequence<W>{};
   V acc = gather_first<V, N, W, K>(raw[0], raw[1], lanes);
   keep_shuffle(acc);
@@ -388,18 +381,18 @@ RGA_BATCH_INLINE V gather_member(const std::array<V, N>& raw, std::index_sequenc
 }
 
 template <class V, std::size_t N, std::size_t W, std::size_t R, std::size_t... J>
-RGA_BATCH_INLINE V scatter_first(const V& m0, const V& m1, std::index_sequence<J...>) {
+RGA_ALWAYS_INLINE V scatter_first(const V& m0, const V& m1, std::index_sequence<J...>) {
   return __builtin_shufflevector(m0, m1,
                                  (raw_member<N, W, R, J> == 0   ? raw_item<N, W, R, J>
                                   : raw_member<N, W, R, J> == 1 ? W + raw_item<N, W, R, J>
                                                                 : 0)...);
 }
 template <class V, std::size_t N, std::size_t W, std::size_t R, std::size_t K, std::size_t... J>
-RGA_BATCH_INLINE V scatter_more(const V& acc, const V& member, std::index_sequence<J...>) {
+RGA_ALWAYS_INLINE V scatter_more(const V& acc, const V& member, std::index_sequence<J...>) {
   return __builtin_shufflevector(acc, member, (raw_member<N, W, R, J> == K ? W + raw_item<N, W, R, J> : J)...);
 }
 template <class V, std::size_t N, std::size_t W, std::size_t R, std::size_t... K>
-RGA_BATCH_INLINE V scatter_raw(const std::array<V, N>& members, std::index_sequence<K...>) {
+RGA_ALWAYS_INLINE V scatter_raw(const std::array<V, N>& members, std::index_sequence<K...>) {
   constexpr auto lanes = std::make_index_sequence<W>{};
   V acc = scatter_first<V, N, W, R>(members[0], members[1], lanes);
   keep_shuffle(acc);

@@ -62,6 +62,7 @@
 #pragma once
 
 #include "../core/arithmetic.hpp"
+#include "../core/inline.hpp"
 #include "../core/math.hpp"
 #include "../core/precondition.hpp"
 #include "../core/products.hpp"
@@ -89,23 +90,23 @@ struct vec3 {
   T x, y, z;
 };
 template <class T>
-constexpr vec3<T> cross(const vec3<T>& a, const vec3<T>& b) {
+RGA_ALWAYS_INLINE constexpr vec3<T> cross(const vec3<T>& a, const vec3<T>& b) {
   return {T(a.y * b.z - a.z * b.y), T(a.z * b.x - a.x * b.z), T(a.x * b.y - a.y * b.x)};
 }
 template <class T>
-constexpr T dot(const vec3<T>& a, const vec3<T>& b) {
+RGA_ALWAYS_INLINE constexpr T dot(const vec3<T>& a, const vec3<T>& b) {
   return T(a.x * b.x + a.y * b.y + a.z * b.z);
 }
 template <class T>
-constexpr vec3<T> operator+(const vec3<T>& a, const vec3<T>& b) {
+RGA_ALWAYS_INLINE constexpr vec3<T> operator+(const vec3<T>& a, const vec3<T>& b) {
   return {T(a.x + b.x), T(a.y + b.y), T(a.z + b.z)};
 }
 template <class T>
-constexpr vec3<T> operator-(const vec3<T>& a, const vec3<T>& b) {
+RGA_ALWAYS_INLINE constexpr vec3<T> operator-(const vec3<T>& a, const vec3<T>& b) {
   return {T(a.x - b.x), T(a.y - b.y), T(a.z - b.z)};
 }
 template <class T>
-constexpr vec3<T> operator*(const T& s, const vec3<T>& a) {
+RGA_ALWAYS_INLINE constexpr vec3<T> operator*(const T& s, const vec3<T>& a) {
   return {T(s * a.x), T(s * a.y), T(s * a.z)};
 }
 
@@ -118,24 +119,24 @@ struct rigid_parts {
   T mw;
 };
 template <class T, class A>
-constexpr rigid_parts<T> parts(const motor<A>& q) {
+RGA_ALWAYS_INLINE constexpr rigid_parts<T> parts(const motor<A>& q) {
   return {{T(q.vx), T(q.vy), T(q.vz)}, T(q.vw), {T(q.mx), T(q.my), T(q.mz)}, T(q.mw)};
 }
 template <class T, class A>
-constexpr rigid_parts<T> parts(const flector<A>& f) {
+RGA_ALWAYS_INLINE constexpr rigid_parts<T> parts(const flector<A>& f) {
   return {{T(f.gx), T(f.gy), T(f.gz)}, T(f.pw), {T(f.px), T(f.py), T(f.pz)}, T(f.gw)};
 }
 
 // Q on a point (x, w), and the flector form (J folded in: x -> -x).
 template <class T>
-constexpr point<T> point_motor(const rigid_parts<T>& q, const vec3<T>& x, const T& w) {
+RGA_ALWAYS_INLINE constexpr point<T> point_motor(const rigid_parts<T>& q, const vec3<T>& x, const T& w) {
   const T two(2);
   const vec3<T> a = cross(q.v, x) + w * q.m;
   const vec3<T> e = q.vw * a + cross(q.v, a) - T(q.mw * w) * q.v;
   return point<T>(T(x.x + two * e.x), T(x.y + two * e.y), T(x.z + two * e.z), w);
 }
 template <class T>
-constexpr point<T> point_flector(const rigid_parts<T>& q, const vec3<T>& x, const T& w) {
+RGA_ALWAYS_INLINE constexpr point<T> point_flector(const rigid_parts<T>& q, const vec3<T>& x, const T& w) {
   const T two(2);
   const vec3<T> a = cross(x, q.v) + w * q.m;
   const vec3<T> e = q.vw * a + cross(q.v, a) - T(q.mw * w) * q.v;
@@ -144,7 +145,7 @@ constexpr point<T> point_flector(const rigid_parts<T>& q, const vec3<T>& x, cons
 
 // Q on a line (lv, lm); Flip folds in J (lm -> -lm).
 template <bool Flip, class T>
-constexpr line<T> line_motor(const rigid_parts<T>& q, const vec3<T>& lv, const vec3<T>& lm) {
+RGA_ALWAYS_INLINE constexpr line<T> line_motor(const rigid_parts<T>& q, const vec3<T>& lv, const vec3<T>& lm) {
   const T two(2);
   const vec3<T> a = cross(q.v, lv);
   const vec3<T> b = Flip ? cross(lm, q.v) : cross(q.v, lm);
@@ -161,7 +162,7 @@ constexpr line<T> line_motor(const rigid_parts<T>& q, const vec3<T>& lv, const v
 
 // Q on a plane (g, gw); Flip folds in J (gw -> -gw).
 template <bool Flip, class T>
-constexpr plane<T> plane_motor(const rigid_parts<T>& q, const vec3<T>& g, const T& gw) {
+RGA_ALWAYS_INLINE constexpr plane<T> plane_motor(const rigid_parts<T>& q, const vec3<T>& g, const T& gw) {
   const T two(2);
   const vec3<T> a = cross(q.v, g);
   const vec3<T> e = q.vw * a + cross(q.v, a);
@@ -179,26 +180,26 @@ using transform_scalar = common_scalar_t<scalar_of<X>, scalar_of<U>>;
 // ---- motors ------------------------------------------------------------------------------
 // 25 multiplies, 18 adds.
 template <class A, class B>
-constexpr point<common_scalar_t<A, B>> transform(const motor<A>& q, const point<B>& p) {
+RGA_ALWAYS_INLINE constexpr point<common_scalar_t<A, B>> transform(const motor<A>& q, const point<B>& p) {
   using T = common_scalar_t<A, B>;
   return detail::motion::point_motor(detail::motion::parts<T>(q), {T(p.x), T(p.y), T(p.z)}, T(p.w));
 }
 // 51 multiplies, 39 adds.
 template <class A, class B>
-constexpr line<common_scalar_t<A, B>> transform(const motor<A>& q, const line<B>& l) {
+RGA_ALWAYS_INLINE constexpr line<common_scalar_t<A, B>> transform(const motor<A>& q, const line<B>& l) {
   using T = common_scalar_t<A, B>;
   return detail::motion::line_motor<false>(detail::motion::parts<T>(q), {T(l.vx), T(l.vy), T(l.vz)},
                                            {T(l.mx), T(l.my), T(l.mz)});
 }
 // 29 multiplies, 21 adds.
 template <class A, class B>
-constexpr plane<common_scalar_t<A, B>> transform(const motor<A>& q, const plane<B>& g) {
+RGA_ALWAYS_INLINE constexpr plane<common_scalar_t<A, B>> transform(const motor<A>& q, const plane<B>& g) {
   using T = common_scalar_t<A, B>;
   return detail::motion::plane_motor<false>(detail::motion::parts<T>(q), {T(g.x), T(g.y), T(g.z)}, T(g.w));
 }
 // Q ⟇ R ⟇ Q̰: the motion R seen in the frame moved by Q (51 multiplies, 39 adds).
 template <class A, class B>
-constexpr motor<common_scalar_t<A, B>> transform(const motor<A>& q, const motor<B>& r) {
+RGA_ALWAYS_INLINE constexpr motor<common_scalar_t<A, B>> transform(const motor<A>& q, const motor<B>& r) {
   using T = common_scalar_t<A, B>;
   const line<T> l = detail::motion::line_motor<false>(detail::motion::parts<T>(q), {T(r.vx), T(r.vy), T(r.vz)},
                                                       {T(r.mx), T(r.my), T(r.mz)});
@@ -206,7 +207,7 @@ constexpr motor<common_scalar_t<A, B>> transform(const motor<A>& q, const motor<
 }
 // The point part as a point, the plane part as a plane (54 multiplies, 39 adds).
 template <class A, class B>
-constexpr flector<common_scalar_t<A, B>> transform(const motor<A>& q, const flector<B>& f) {
+RGA_ALWAYS_INLINE constexpr flector<common_scalar_t<A, B>> transform(const motor<A>& q, const flector<B>& f) {
   using T = common_scalar_t<A, B>;
   const auto k = detail::motion::parts<T>(q);
   const point<T> p = detail::motion::point_motor(k, {T(f.px), T(f.py), T(f.pz)}, T(f.pw));
@@ -217,31 +218,31 @@ constexpr flector<common_scalar_t<A, B>> transform(const motor<A>& q, const flec
 // ---- flectors ----------------------------------------------------------------------------
 // The same costs as for motors.
 template <class A, class B>
-constexpr point<common_scalar_t<A, B>> transform(const flector<A>& f, const point<B>& p) {
+RGA_ALWAYS_INLINE constexpr point<common_scalar_t<A, B>> transform(const flector<A>& f, const point<B>& p) {
   using T = common_scalar_t<A, B>;
   return detail::motion::point_flector(detail::motion::parts<T>(f), {T(p.x), T(p.y), T(p.z)}, T(p.w));
 }
 template <class A, class B>
-constexpr line<common_scalar_t<A, B>> transform(const flector<A>& f, const line<B>& l) {
+RGA_ALWAYS_INLINE constexpr line<common_scalar_t<A, B>> transform(const flector<A>& f, const line<B>& l) {
   using T = common_scalar_t<A, B>;
   return detail::motion::line_motor<true>(detail::motion::parts<T>(f), {T(l.vx), T(l.vy), T(l.vz)},
                                           {T(l.mx), T(l.my), T(l.mz)});
 }
 template <class A, class B>
-constexpr plane<common_scalar_t<A, B>> transform(const flector<A>& f, const plane<B>& g) {
+RGA_ALWAYS_INLINE constexpr plane<common_scalar_t<A, B>> transform(const flector<A>& f, const plane<B>& g) {
   using T = common_scalar_t<A, B>;
   return detail::motion::plane_motor<true>(detail::motion::parts<T>(f), {T(g.x), T(g.y), T(g.z)}, T(g.w));
 }
 // 51 multiplies, 39 adds, 1 negation (J negates R mw).
 template <class A, class B>
-constexpr motor<common_scalar_t<A, B>> transform(const flector<A>& f, const motor<B>& r) {
+RGA_ALWAYS_INLINE constexpr motor<common_scalar_t<A, B>> transform(const flector<A>& f, const motor<B>& r) {
   using T = common_scalar_t<A, B>;
   const line<T> l = detail::motion::line_motor<true>(detail::motion::parts<T>(f), {T(r.vx), T(r.vy), T(r.vz)},
                                                      {T(r.mx), T(r.my), T(r.mz)});
   return motor<T>(l.vx, l.vy, l.vz, T(r.vw), l.mx, l.my, l.mz, T(-T(r.mw)));
 }
 template <class A, class B>
-constexpr flector<common_scalar_t<A, B>> transform(const flector<A>& f, const flector<B>& u) {
+RGA_ALWAYS_INLINE constexpr flector<common_scalar_t<A, B>> transform(const flector<A>& f, const flector<B>& u) {
   using T = common_scalar_t<A, B>;
   const auto k = detail::motion::parts<T>(f);
   const point<T> p = detail::motion::point_flector(k, {T(u.px), T(u.py), T(u.pz)}, T(u.pw));
