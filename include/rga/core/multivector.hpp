@@ -103,6 +103,56 @@ struct value_traits<basic_multivector<Alg, T, Shape>> {
   }
 };
 
+namespace detail {
+template <class V>
+inline constexpr bool is_basic_multivector = false;
+template <class Alg, class T, shape_t Shape>
+inline constexpr bool is_basic_multivector<basic_multivector<Alg, T, Shape>> = true;
+
+// A named type's member pointer of storage slot I (value_traits<V>::slot_members, reflect/).
+template <class V, std::size_t I>
+inline constexpr auto slot_member = value_traits<V>::slot_members[I];
+
+template <class P, std::size_t N>
+struct slot_pointer_array {
+  P* p[N == 0 ? 1 : N];
+};
+
+// Pointers to a value's coefficients in slot order (const for a const value), for the kernels:
+// one function per type, and none per slot where the type allows it (a named type's member
+// pointers are constants, a basic_multivector is contiguous); any other value goes through its
+// value_traits get<Slot>.
+template <class X>
+constexpr auto slot_pointers(X& x) {
+  using V = std::remove_cvref_t<X>;
+  using P = std::conditional_t<std::is_const_v<X>, const scalar_of<V>, scalar_of<V>>;
+  constexpr std::size_t n = shape_size(shape_of<V>);
+  return [&]<std::size_t... I>(std::index_sequence<I...>) {
+    if constexpr (is_basic_multivector<V>) {
+      P* const d = x.coefficients.data();
+      return slot_pointer_array<P, n>{{(d + I)...}};
+    } else if constexpr (requires { value_traits<V>::slot_members; }) {
+      return slot_pointer_array<P, n>{{&(x.*slot_member<V, I>)...}};
+    } else {
+      return slot_pointer_array<P, n>{{&value_traits<V>::template get<I>(x)...}};
+    }
+  }(std::make_index_sequence<n>{});
+}
+
+// The blade indices of a shape in slot order, as a constant (no bit search at each use).
+template <std::size_t N>
+struct blade_index_list {
+  std::uint8_t b[N == 0 ? 1 : N];
+};
+template <shape_t S>
+inline constexpr blade_index_list<shape_size(S)> blades_of = [] {
+  blade_index_list<shape_size(S)> r{};
+  shape_t s = S;
+  for (std::size_t k = 0; s != 0; ++k, s &= s - 1) r.b[k] = static_cast<std::uint8_t>(__builtin_ctzll(s));
+  return r;
+}();
+}  // namespace detail
+
 // Writable slot access on any value whose traits allow it.
 template <std::size_t Slot, value X>
 constexpr auto& set_slot(X& x) {
@@ -112,8 +162,10 @@ constexpr auto& set_slot(X& x) {
 template <class Target, value Source>
 constexpr void assign_components(Target& target, const Source& src) {
   constexpr shape_t from = shape_of<Source>, to = shape_of<Target>;
+  const auto out = detail::slot_pointers(target);
+  const auto in = detail::slot_pointers(src);
   [&]<std::size_t... K>(std::index_sequence<K...>) {
-    ((set_slot<slot_of(to, blade_at(from, K))>(target) = get_slot<K>(src)), ...);
+    ((*out.p[slot_of(to, detail::blades_of<from>.b[K])] = *in.p[K]), ...);
   }(std::make_index_sequence<shape_size(from)>{});
 }
 
@@ -124,8 +176,12 @@ constexpr result_type_t<Alg, T, Shape> make_result(const std::array<T, shape_siz
   if constexpr (std::is_same_v<R, basic_multivector<Alg, T, Shape>>) {
     return R(c);
   } else {
+    // A registered result type holds exactly this shape: slot k to slot k.
     R r{};
-    assign_components(r, basic_multivector<Alg, T, Shape>(c));
+    const auto out = detail::slot_pointers(r);
+    const T* const in = c.data();
+    [&]<std::size_t... K>(std::index_sequence<K...>) { ((*out.p[K] = in[K]), ...); }(
+        std::make_index_sequence<shape_size(Shape)>{});
     return r;
   }
 }
@@ -135,7 +191,7 @@ template <value X>
 constexpr auto blade_indices() {
   constexpr shape_t s = shape_of<X>;
   std::array<std::size_t, shape_size(s)> r{};
-  for (std::size_t k = 0; k < r.size(); ++k) r[k] = blade_at(s, k);
+  for (std::size_t k = 0; k < r.size(); ++k) r[k] = detail::blades_of<s>.b[k];
   return r;
 }
 
@@ -146,9 +202,10 @@ constexpr auto to_dense(const X& x) {
   std::array<scalar_of<X>, blade_count<A>> r{};
   for (auto& c : r) c = scalar_of<X>(0);
   constexpr shape_t s = shape_of<X>;
-  [&]<std::size_t... K>(std::index_sequence<K...>) {
-    ((r[blade_at(s, K)] = get_slot<K>(x)), ...);
-  }(std::make_index_sequence<shape_size(s)>{});
+  const auto in = detail::slot_pointers(x);
+  scalar_of<X>* const out = r.data();
+  [&]<std::size_t... K>(std::index_sequence<K...>) { ((out[detail::blades_of<s>.b[K]] = *in.p[K]), ...); }(
+      std::make_index_sequence<shape_size(s)>{});
   return r;
 }
 

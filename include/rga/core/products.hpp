@@ -13,96 +13,84 @@ namespace rga {
 
 namespace detail {
 
-// One term of a result coefficient: coef * a[sa] * b[sb] (binary) or coef * a[sa] (unary).
+// One term of a result coefficient: coef * a[sa] * b[sb] (binary) or coef * a[sa] (unary), added
+// to result slot `slot`; `first` marks the term that starts its slot's sum.
 struct term {
-  std::uint8_t sa = 0, sb = 0;
+  std::uint8_t sa = 0, sb = 0, slot = 0;
+  bool first = false;
   int coef = 0;
 };
 
-// Terms grouped by result slot; within a slot the positive terms come first, so a slot starts
-// with a product and never with a negation unless all its terms are negative.
-template <std::size_t N, std::size_t R>
+// A plan: the result shape, the operand blades that reach it, and its terms grouped by result
+// slot (positive terms first within a slot, so a slot starts with a product and never with a
+// negation unless all its terms are negative). Capacity: the number of operand blade pairs.
+template <std::size_t Cap>
 struct plan_data {
-  std::array<term, N> terms{};
-  std::array<std::uint16_t, R + 1> begin{};
+  shape_t shape = 0, needed_a = 0, needed_b = 0;
+  std::size_t count = 0;
+  term terms[Cap == 0 ? 1 : Cap] = {};
 };
 
-template <shape_t S>
-constexpr std::array<std::uint8_t, shape_size(S)> blade_list() {
-  std::array<std::uint8_t, shape_size(S)> r{};
-  std::size_t k = 0;
-  for (std::size_t b = 0; b < 64; ++b)
-    if (has_blade(S, b)) r[k++] = static_cast<std::uint8_t>(b);
-  return r;
+// The plan of one product (binary) or unary map from its table (NB blades; a binary table has
+// rows of NB entries, a unary table one entry per blade) for operand shapes sa (and sb), keeping
+// only the result blades in keep. One function for every plan of a capacity: the shapes are
+// arguments, not template parameters, so a new pair of shapes costs one constant evaluation and
+// no instantiation. Written for the compilers' constant evaluators: plain arrays (no operator[]
+// calls), builtins for the bit scans, two passes over the operand blade pairs (count, place).
+template <std::size_t Cap, std::size_t NB>
+constexpr plan_data<Cap> compute_plan(const table_entry* table, shape_t sa, shape_t sb, bool binary, shape_t keep) {
+  plan_data<Cap> p{};
+  std::uint16_t positives[NB] = {}, totals[NB] = {};
+  for (shape_t x = sa; x != 0; x &= x - 1) {
+    const std::size_t a = static_cast<std::size_t>(__builtin_ctzll(x));
+    for (shape_t y = binary ? sb : 1; y != 0; y &= y - 1) {
+      const table_entry e = binary ? table[a * NB + static_cast<std::size_t>(__builtin_ctzll(y))] : table[a];
+      if (e.coef == 0 || !((keep >> e.index) & 1u)) continue;
+      p.shape |= shape_t{1} << e.index;
+      p.needed_a |= shape_t{1} << a;
+      if (binary) p.needed_b |= y & (~y + 1);
+      ++totals[e.index];
+      if (e.coef > 0) ++positives[e.index];
+      ++p.count;
+    }
+  }
+  std::uint16_t next_positive[NB] = {}, next_negative[NB] = {};
+  std::uint8_t slot[NB] = {};
+  std::uint16_t at = 0, s = 0;
+  for (std::size_t b = 0; b < NB; ++b) {
+    next_positive[b] = at;
+    next_negative[b] = static_cast<std::uint16_t>(at + positives[b]);
+    at = static_cast<std::uint16_t>(at + totals[b]);
+    slot[b] = static_cast<std::uint8_t>(s);
+    if (totals[b] != 0) ++s;
+  }
+  std::uint8_t i = 0;
+  for (shape_t x = sa; x != 0; x &= x - 1, ++i) {
+    const std::size_t a = static_cast<std::size_t>(__builtin_ctzll(x));
+    std::uint8_t j = 0;
+    for (shape_t y = binary ? sb : 1; y != 0; y &= y - 1, ++j) {
+      const table_entry e = binary ? table[a * NB + static_cast<std::size_t>(__builtin_ctzll(y))] : table[a];
+      if (e.coef == 0 || !((keep >> e.index) & 1u)) continue;
+      const std::uint16_t k = e.coef > 0 ? next_positive[e.index]++ : next_negative[e.index]++;
+      p.terms[k] = {i, j, slot[e.index], false, e.coef};
+    }
+  }
+  for (std::size_t k = 0; k < p.count; ++k) p.terms[k].first = k == 0 || p.terms[k - 1].slot != p.terms[k].slot;
+  return p;
 }
 
 // The terms of one product (Binary) or unary map for operand shapes SA (and SB). Keep: the
 // result blades wanted (an enclosing projection or target); the others are not computed.
 template <class Alg, class Op, shape_t SA, shape_t SB, shape_t Keep, bool Binary>
 struct product_plan {
-  static constexpr const auto& table = Op::template table<Alg>;
-  static constexpr auto blades_a = blade_list<SA>();
-  static constexpr auto blades_b = blade_list<SB>();
-  static constexpr std::size_t na = blades_a.size(), nb = Binary ? blades_b.size() : 1;
-
-  static constexpr table_entry entry(std::size_t i, std::size_t j) {
-    const table_entry e = Binary ? table[blades_a[i] * blade_count<Alg> + blades_b[j]] : table[blades_a[i]];
-    return (e.coef != 0 && has_blade(Keep, e.index)) ? e : table_entry{};
-  }
-
-  struct summary {
-    shape_t shape = 0, needed_a = 0, needed_b = 0;
-    std::size_t terms = 0;
-  };
-  static constexpr summary summarize() {
-    summary s{};
-    for (std::size_t i = 0; i < na; ++i)
-      for (std::size_t j = 0; j < nb; ++j)
-        if (const auto e = entry(i, j); e.coef != 0) {
-          s.shape |= shape_t{1} << e.index;
-          s.needed_a |= shape_t{1} << blades_a[i];
-          if constexpr (Binary) s.needed_b |= shape_t{1} << blades_b[j];
-          ++s.terms;
-        }
-    return s;
-  }
-  static constexpr summary info = summarize();
-  static constexpr shape_t shape = info.shape;
+  static constexpr plan_data<shape_size(SA) * (Binary ? shape_size(SB) : 1)> data =
+      compute_plan<shape_size(SA) * (Binary ? shape_size(SB) : 1), blade_count<Alg>>(Op::template table<Alg>.data(),
+                                                                                    SA, SB, Binary, Keep);
+  static constexpr shape_t shape = data.shape;
   static constexpr std::size_t size = shape_size(shape);
   // The operand blades that reach a kept result blade (what a lazy operand must compute).
-  static constexpr shape_t needed_a = info.needed_a, needed_b = info.needed_b;
-  static constexpr std::size_t term_count = info.terms;
-
-  // Terms bucketed by result slot, positive ones first in each slot (one counting pass, one fill).
-  static constexpr plan_data<term_count, size> make() {
-    plan_data<term_count, size> p{};
-    std::array<std::uint16_t, size> positives{}, totals{};
-    for (std::size_t i = 0; i < na; ++i)
-      for (std::size_t j = 0; j < nb; ++j)
-        if (const auto e = entry(i, j); e.coef != 0) {
-          const std::size_t r = slot_of(shape, e.index);
-          ++totals[r];
-          if (e.coef > 0) ++positives[r];
-        }
-    std::array<std::uint16_t, size> next_positive{}, next_negative{};
-    std::uint16_t n = 0;
-    for (std::size_t r = 0; r < size; ++r) {
-      p.begin[r] = n;
-      next_positive[r] = n;
-      next_negative[r] = static_cast<std::uint16_t>(n + positives[r]);
-      n = static_cast<std::uint16_t>(n + totals[r]);
-    }
-    p.begin[size] = n;
-    for (std::size_t i = 0; i < na; ++i)
-      for (std::size_t j = 0; j < nb; ++j)
-        if (const auto e = entry(i, j); e.coef != 0) {
-          const std::size_t r = slot_of(shape, e.index);
-          auto& at = e.coef > 0 ? next_positive[r] : next_negative[r];
-          p.terms[at++] = {static_cast<std::uint8_t>(i), static_cast<std::uint8_t>(j), e.coef};
-        }
-    return p;
-  }
-  static constexpr plan_data<term_count, size> data = make();
+  static constexpr shape_t needed_a = data.needed_a, needed_b = data.needed_b;
+  static constexpr std::size_t term_count = data.count;
 };
 
 template <class Alg, class Op, shape_t SA, shape_t SB, shape_t Keep = ~shape_t{0}>
@@ -112,48 +100,95 @@ using unary_plan = product_plan<Alg, Op, SA, 0, Keep, false>;
 
 constexpr int abs_int(int c) { return c < 0 ? -c : c; }
 
-// |coef| * a[sa] (* b[sb]): no multiply for a unit coefficient.
-template <class T, term Tm, bool Binary, class A, class B>
-constexpr T term_magnitude(const A& a, const B& b) {
-  if constexpr (Binary) {
-    if constexpr (abs_int(Tm.coef) == 1)
-      return T(get_slot<Tm.sa>(a) * get_slot<Tm.sb>(b));
+// One term into its slot: the first term of a slot starts it (negated only when every term of
+// the slot is negative), the others add or subtract |coef| * x (* y), with no multiply for a unit
+// coefficient. These are the only per-term helpers, and they depend on the scalar types and the
+// coefficient alone, so all the products of a translation unit share a few instantiations. (The
+// product and the sum are in different expressions, so no compiler contracts them into a fused
+// multiply-add under -ffp-contract=on.)
+template <class T, int Coef, bool First, class X, class Y>
+constexpr void accumulate(T& acc, const X& x, const Y& y) {
+  if constexpr (First) {
+    if constexpr (abs_int(Coef) == 1)
+      acc = T(x * y);
     else
-      return T(T(abs_int(Tm.coef)) * T(get_slot<Tm.sa>(a) * get_slot<Tm.sb>(b)));
+      acc = T(T(abs_int(Coef)) * T(x * y));
+    if constexpr (Coef < 0) acc = -acc;
+  } else if constexpr (abs_int(Coef) == 1) {
+    if constexpr (Coef > 0)
+      acc = acc + T(x * y);
+    else
+      acc = acc - T(x * y);
   } else {
-    if constexpr (abs_int(Tm.coef) == 1)
-      return T(get_slot<Tm.sa>(a));
+    if constexpr (Coef > 0)
+      acc = acc + T(T(abs_int(Coef)) * T(x * y));
     else
-      return T(T(abs_int(Tm.coef)) * get_slot<Tm.sa>(a));
+      acc = acc - T(T(abs_int(Coef)) * T(x * y));
+  }
+}
+template <class T, int Coef, bool First, class X>
+constexpr void accumulate(T& acc, const X& x) {
+  if constexpr (First) {
+    if constexpr (abs_int(Coef) == 1)
+      acc = T(x);
+    else
+      acc = T(T(abs_int(Coef)) * x);
+    if constexpr (Coef < 0) acc = -acc;
+  } else if constexpr (abs_int(Coef) == 1) {
+    if constexpr (Coef > 0)
+      acc = acc + T(x);
+    else
+      acc = acc - T(x);
+  } else {
+    if constexpr (Coef > 0)
+      acc = acc + T(T(abs_int(Coef)) * x);
+    else
+      acc = acc - T(T(abs_int(Coef)) * x);
   }
 }
 
-template <class T, class Plan, std::size_t Slot, bool Binary, class A, class B, std::size_t... K>
-constexpr T eval_slot(const A& a, const B& b, std::index_sequence<K...>) {
-  constexpr std::size_t first = Plan::data.begin[Slot];
-  constexpr term t0 = Plan::data.terms[first];
-  T acc = term_magnitude<T, t0, Binary>(a, b);
-  if constexpr (t0.coef < 0) acc = -acc;
-  (
-      [&] {
-        constexpr term t = Plan::data.terms[first + 1 + K];
-        if constexpr (t.coef > 0)
-          acc = acc + term_magnitude<T, t, Binary>(a, b);
-        else
-          acc = acc - term_magnitude<T, t, Binary>(a, b);
-      }(),
-      ...);
-  return acc;
+// The index sequence over a plan's terms.
+template <class Op, shape_t Keep, class A, class B>
+using binary_terms =
+    std::make_index_sequence<binary_plan<algebra_of<A>, Op, shape_of<A>, shape_of<B>, Keep>::term_count>;
+template <class Op, shape_t Keep, class A>
+using unary_terms = std::make_index_sequence<unary_plan<algebra_of<A>, Op, shape_of<A>, Keep>::term_count>;
+
+// The whole product in one function: one pack expansion over the plan's terms, in slot order
+// (positive terms first within a slot, as the plan lists them). No function per slot or per term,
+// and no inner lambda: the number of functions per product is what compile time grows with (each
+// is a function the optimizer processes and inlines), far more than the number of terms.
+template <class Op, shape_t Keep, class A, class B, std::size_t... K>
+constexpr auto binary_product(const A& a, const B& b, std::index_sequence<K...>) {
+  using Alg = algebra_of<A>;
+  using T = common_scalar_t<scalar_of<A>, scalar_of<B>>;
+  using Plan = binary_plan<Alg, Op, shape_of<A>, shape_of<B>, Keep>;
+  const auto pa = slot_pointers(a);
+  const auto pb = slot_pointers(b);
+  std::array<T, Plan::size> r;  // every slot is assigned by its first term
+  T* const rp = r.data();
+  (void)pa, (void)pb, (void)rp;
+  (accumulate<T, Plan::data.terms[K].coef, Plan::data.terms[K].first>(
+       rp[Plan::data.terms[K].slot], *pa.p[Plan::data.terms[K].sa], *pb.p[Plan::data.terms[K].sb]),
+   ...);
+  return make_result<Alg, T, Plan::shape>(r);
 }
 
-template <class T, class Plan, bool Binary, class A, class B>
-constexpr auto eval_plan(const A& a, const B& b) {
+template <class Op, shape_t Keep, class A, std::size_t... K>
+constexpr auto unary_product(const A& a, std::index_sequence<K...>) {
   using Alg = algebra_of<A>;
-  return [&]<std::size_t... R>(std::index_sequence<R...>) {
-    return make_result<Alg, T, Plan::shape>(std::array<T, Plan::size>{eval_slot<T, Plan, R, Binary>(
-        a, b, std::make_index_sequence<Plan::data.begin[R + 1] - Plan::data.begin[R] - 1>{})...});
-  }(std::make_index_sequence<Plan::size>{});
+  using T = scalar_of<A>;
+  using Plan = unary_plan<Alg, Op, shape_of<A>, Keep>;
+  const auto pa = slot_pointers(a);
+  std::array<T, Plan::size> r;  // every slot is assigned by its first term
+  T* const rp = r.data();
+  (void)pa, (void)rp;
+  (accumulate<T, Plan::data.terms[K].coef, Plan::data.terms[K].first>(rp[Plan::data.terms[K].slot],
+                                                                      *pa.p[Plan::data.terms[K].sa]),
+   ...);
+  return make_result<Alg, T, Plan::shape>(r);
 }
+
 
 }  // namespace detail
 
@@ -163,37 +198,92 @@ constexpr auto eval_plan(const A& a, const B& b) {
 template <class Op, shape_t Keep = ~shape_t{0}, value A, value B>
 constexpr auto apply_binary(const A& a, const B& b) {
   check_same_algebra<A, B>();
-  using Plan = detail::binary_plan<algebra_of<A>, Op, shape_of<A>, shape_of<B>, Keep>;
-  return detail::eval_plan<common_scalar_t<scalar_of<A>, scalar_of<B>>, Plan, true>(a, b);
+  return detail::binary_product<Op, Keep>(a, b, detail::binary_terms<Op, Keep, A, B>{});
 }
 
 template <class Op, shape_t Keep = ~shape_t{0}, value A>
 constexpr auto apply_unary(const A& a) {
-  using Plan = detail::unary_plan<algebra_of<A>, Op, shape_of<A>, Keep>;
-  return detail::eval_plan<scalar_of<A>, Plan, false>(a, a);
+  return detail::unary_product<Op, Keep>(a, detail::unary_terms<Op, Keep, A>{});
 }
 
 // The result shape of a product, for static checks.
 template <class Op, value A, value B>
 inline constexpr shape_t product_shape = detail::binary_plan<algebra_of<A>, Op, shape_of<A>, shape_of<B>>::shape;
 
-template <value A, value B> constexpr auto wedge(const A& a, const B& b) { return apply_binary<ops::wedge>(a, b); }
-template <value A, value B> constexpr auto antiwedge(const A& a, const B& b) { return apply_binary<ops::antiwedge>(a, b); }
-template <value A, value B> constexpr auto geometric_product(const A& a, const B& b) { return apply_binary<ops::geometric_product>(a, b); }
-template <value A, value B> constexpr auto geometric_antiproduct(const A& a, const B& b) { return apply_binary<ops::geometric_antiproduct>(a, b); }
-template <value A, value B> constexpr auto dot(const A& a, const B& b) { return apply_binary<ops::dot>(a, b); }
-template <value A, value B> constexpr auto antidot(const A& a, const B& b) { return apply_binary<ops::antidot>(a, b); }
+template <value A, value B>
+constexpr auto wedge(const A& a, const B& b) {
+  check_same_algebra<A, B>();
+  return detail::binary_product<ops::wedge, ~shape_t{0}>(a, b, detail::binary_terms<ops::wedge, ~shape_t{0}, A, B>{});
+}
+template <value A, value B>
+constexpr auto antiwedge(const A& a, const B& b) {
+  check_same_algebra<A, B>();
+  return detail::binary_product<ops::antiwedge, ~shape_t{0}>(a, b, detail::binary_terms<ops::antiwedge, ~shape_t{0}, A, B>{});
+}
+template <value A, value B>
+constexpr auto geometric_product(const A& a, const B& b) {
+  check_same_algebra<A, B>();
+  return detail::binary_product<ops::geometric_product, ~shape_t{0}>(a, b, detail::binary_terms<ops::geometric_product, ~shape_t{0}, A, B>{});
+}
+template <value A, value B>
+constexpr auto geometric_antiproduct(const A& a, const B& b) {
+  check_same_algebra<A, B>();
+  return detail::binary_product<ops::geometric_antiproduct, ~shape_t{0}>(a, b, detail::binary_terms<ops::geometric_antiproduct, ~shape_t{0}, A, B>{});
+}
+template <value A, value B>
+constexpr auto dot(const A& a, const B& b) {
+  check_same_algebra<A, B>();
+  return detail::binary_product<ops::dot, ~shape_t{0}>(a, b, detail::binary_terms<ops::dot, ~shape_t{0}, A, B>{});
+}
+template <value A, value B>
+constexpr auto antidot(const A& a, const B& b) {
+  check_same_algebra<A, B>();
+  return detail::binary_product<ops::antidot, ~shape_t{0}>(a, b, detail::binary_terms<ops::antidot, ~shape_t{0}, A, B>{});
+}
 
-template <value A> constexpr auto right_complement(const A& a) { return apply_unary<ops::right_complement>(a); }
-template <value A> constexpr auto left_complement(const A& a) { return apply_unary<ops::left_complement>(a); }
-template <value A> constexpr auto reverse(const A& a) { return apply_unary<ops::reverse>(a); }
-template <value A> constexpr auto antireverse(const A& a) { return apply_unary<ops::antireverse>(a); }
-template <value A> constexpr auto bulk(const A& a) { return apply_unary<ops::bulk>(a); }
-template <value A> constexpr auto weight(const A& a) { return apply_unary<ops::weight>(a); }
-template <value A> constexpr auto bulk_dual(const A& a) { return apply_unary<ops::bulk_dual>(a); }
-template <value A> constexpr auto weight_dual(const A& a) { return apply_unary<ops::weight_dual>(a); }
-template <value A> constexpr auto left_bulk_dual(const A& a) { return apply_unary<ops::left_bulk_dual>(a); }
-template <value A> constexpr auto left_weight_dual(const A& a) { return apply_unary<ops::left_weight_dual>(a); }
-template <value A> constexpr auto attitude(const A& a) { return apply_unary<ops::attitude>(a); }
+template <value A>
+constexpr auto right_complement(const A& a) {
+  return detail::unary_product<ops::right_complement, ~shape_t{0}>(a, detail::unary_terms<ops::right_complement, ~shape_t{0}, A>{});
+}
+template <value A>
+constexpr auto left_complement(const A& a) {
+  return detail::unary_product<ops::left_complement, ~shape_t{0}>(a, detail::unary_terms<ops::left_complement, ~shape_t{0}, A>{});
+}
+template <value A>
+constexpr auto reverse(const A& a) {
+  return detail::unary_product<ops::reverse, ~shape_t{0}>(a, detail::unary_terms<ops::reverse, ~shape_t{0}, A>{});
+}
+template <value A>
+constexpr auto antireverse(const A& a) {
+  return detail::unary_product<ops::antireverse, ~shape_t{0}>(a, detail::unary_terms<ops::antireverse, ~shape_t{0}, A>{});
+}
+template <value A>
+constexpr auto bulk(const A& a) {
+  return detail::unary_product<ops::bulk, ~shape_t{0}>(a, detail::unary_terms<ops::bulk, ~shape_t{0}, A>{});
+}
+template <value A>
+constexpr auto weight(const A& a) {
+  return detail::unary_product<ops::weight, ~shape_t{0}>(a, detail::unary_terms<ops::weight, ~shape_t{0}, A>{});
+}
+template <value A>
+constexpr auto bulk_dual(const A& a) {
+  return detail::unary_product<ops::bulk_dual, ~shape_t{0}>(a, detail::unary_terms<ops::bulk_dual, ~shape_t{0}, A>{});
+}
+template <value A>
+constexpr auto weight_dual(const A& a) {
+  return detail::unary_product<ops::weight_dual, ~shape_t{0}>(a, detail::unary_terms<ops::weight_dual, ~shape_t{0}, A>{});
+}
+template <value A>
+constexpr auto left_bulk_dual(const A& a) {
+  return detail::unary_product<ops::left_bulk_dual, ~shape_t{0}>(a, detail::unary_terms<ops::left_bulk_dual, ~shape_t{0}, A>{});
+}
+template <value A>
+constexpr auto left_weight_dual(const A& a) {
+  return detail::unary_product<ops::left_weight_dual, ~shape_t{0}>(a, detail::unary_terms<ops::left_weight_dual, ~shape_t{0}, A>{});
+}
+template <value A>
+constexpr auto attitude(const A& a) {
+  return detail::unary_product<ops::attitude, ~shape_t{0}>(a, detail::unary_terms<ops::attitude, ~shape_t{0}, A>{});
+}
 
 }  // namespace rga

@@ -115,13 +115,22 @@ struct value_traits<S> {
   using algebra_type = typename D::algebra_type;
   using scalar_type = typename D::scalar_type;
   static constexpr shape_t shape = detail::named_layout<S>::shape;
+  // The member pointer of each storage slot, computed once (a constant, so that an access is one
+  // load at a fixed offset, with no array of member pointers for the optimizer to fold away).
+  static constexpr std::array<scalar_type S::*, detail::named_layout<S>::n> slot_members = [] {
+    std::array<scalar_type S::*, detail::named_layout<S>::n> r{};
+    for (std::size_t k = 0; k < r.size(); ++k) r[k] = D::members()[detail::named_layout<S>::member_of_slot[k]];
+    return r;
+  }();
   template <std::size_t Slot>
   static constexpr const scalar_type& get(const S& s) {
-    return s.*(D::members()[detail::named_layout<S>::member_of_slot[Slot]]);
+    constexpr scalar_type S::*m = slot_members[Slot];
+    return s.*m;
   }
   template <std::size_t Slot>
   static constexpr scalar_type& get(S& s) {
-    return s.*(D::members()[detail::named_layout<S>::member_of_slot[Slot]]);
+    constexpr scalar_type S::*m = slot_members[Slot];
+    return s.*m;
   }
 };
 
