@@ -30,7 +30,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
-#include <ostream>
+#include <iosfwd>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -244,7 +244,11 @@ class symbolic {
     return r;
   }
 
-  friend std::ostream& operator<<(std::ostream& os, const symbolic& s) { return os << s.str(); }
+  // A template on the stream's traits, as reflect/print.hpp: only <iosfwd> is needed here.
+  template <class Traits>
+  friend std::basic_ostream<char, Traits>& operator<<(std::basic_ostream<char, Traits>& os, const symbolic& s) {
+    return os << s.str();
+  }
 
  private:
   void add_term(const monomial& m, const rational& c) {
@@ -322,9 +326,9 @@ std::string formula(const X& x) {
 
 // Streaming a value of symbolic scalars prints its formula (more constrained than the general
 // operator<< of reflect/print.hpp, so it is chosen when both are visible).
-template <value X>
+template <class Traits, value X>
   requires detail::symbolic_valued<X>
-std::ostream& operator<<(std::ostream& os, const X& x) {
+std::basic_ostream<char, Traits>& operator<<(std::basic_ostream<char, Traits>& os, const X& x) {
   return os << formula(x);
 }
 

@@ -1,9 +1,16 @@
 // Printing in Lengyel's notation: 3e41 + 4e42 - 12e23, e1234 for a unit antiscalar, 0 for zero.
+//
+// The operators are templates on the stream's traits, so this header needs only the stream
+// declarations (<iosfwd>): the stream classes are complete wherever a stream is printed to (the
+// caller has included <ostream>, <iostream> or <sstream>), and a translation unit that never
+// prints does not pay for <ostream> and <sstream>.
 #pragma once
 
-#include <ostream>
-#include <sstream>
+#include <cstddef>
+#include <iosfwd>
 #include <string>
+#include <string_view>
+#include <utility>
 
 #include "../core/multivector.hpp"
 #include "../expr/expression.hpp"
@@ -11,15 +18,33 @@
 namespace rga {
 
 namespace detail {
-template <class T>
-void print_term(std::ostream& os, const T& c, std::string_view blade, bool first) {
-  std::ostringstream num;
+// Keeps what a stream writes into it: the formatted text of one coefficient.
+template <class Traits>
+struct captured_text : std::basic_streambuf<char, Traits> {
+  std::basic_string<char, Traits> text;
+
+ protected:
+  typename Traits::int_type overflow(typename Traits::int_type c) override {
+    if (!Traits::eq_int_type(c, Traits::eof())) text.push_back(Traits::to_char_type(c));
+    return Traits::not_eof(c);
+  }
+  std::streamsize xsputn(const char* s, std::streamsize n) override {
+    text.append(s, static_cast<std::size_t>(n));
+    return n;
+  }
+};
+
+template <class Traits, class T>
+void print_term(std::basic_ostream<char, Traits>& os, const T& c, std::string_view blade, bool first) {
+  // The number is formatted as os would format it (flags, precision, locale), on its own.
+  captured_text<Traits> buffer;
+  std::basic_ostream<char, Traits> num(&buffer);
   num.copyfmt(os);
   const bool negative = c < T(0);
   num << (negative ? T(-c) : c);
-  std::string n = num.str();
+  std::basic_string<char, Traits> n = std::move(buffer.text);
   // An exponent or a non-finite value would run into the blade name: 1e-07e41 reads (1e-07)e41.
-  if (blade != "1" && n.find_first_not_of("0123456789.") != std::string::npos) n = "(" + n + ")";
+  if (blade != "1" && n.find_first_not_of("0123456789.") != n.npos) n = "(" + n + ")";
   if (first)
     os << (negative ? "-" : "");
   else
@@ -34,8 +59,8 @@ void print_term(std::ostream& os, const T& c, std::string_view blade, bool first
 }  // namespace detail
 
 // Components with zero coefficients are skipped, in basis order.
-template <value X>
-std::ostream& operator<<(std::ostream& os, const X& x) {
+template <class Traits, value X>
+std::basic_ostream<char, Traits>& operator<<(std::basic_ostream<char, Traits>& os, const X& x) {
   using Alg = algebra_of<X>;
   using T = scalar_of<X>;
   const auto d = to_dense(x);
@@ -50,8 +75,8 @@ std::ostream& operator<<(std::ostream& os, const X& x) {
 }
 
 // An expression prints as the value it evaluates to.
-template <expression E>
-std::ostream& operator<<(std::ostream& os, const E& e) {
+template <class Traits, expression E>
+std::basic_ostream<char, Traits>& operator<<(std::basic_ostream<char, Traits>& os, const E& e) {
   return os << eval(e);
 }
 
