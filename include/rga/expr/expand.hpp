@@ -1,10 +1,18 @@
 // Full symbolic expansion of an expression tree at compile time, for rga::fuse.
 //
-// Variables: argument i of a fused kernel (placeholder<.., i>) is group i; every other leaf of
-// the tree (a value or a scalar met in the lambda's body) gets the next group, in depth-first
-// order. Variable = group * 64 + storage slot. The result is one polynomial per basis blade.
+// Groups: argument i of a fused kernel (placeholder<.., i>) is group i; every other leaf of the
+// tree (a value or a scalar met in the lambda's body) gets the next group, in depth-first order.
+// Variables are numbered 1, 2, … across the groups in that order, each group's storage slots in
+// turn (so a group's variables follow its slots and the basis order). The result is one
+// polynomial per basis blade (a poly_set).
+//
+// Besides run(), each node type gives, without tracing: its number of body leaves, the highest
+// degree of its terms (checked against max_degree before anything is traced) and an upper bound
+// on the number of raw terms per blade (which sizes the fixed-capacity result of the trace).
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <tuple>
 #include <vector>
 
@@ -12,8 +20,6 @@
 #include "polynomial.hpp"
 
 namespace rga::detail {
-
-using dense_polynomials = std::vector<polynomial>;
 
 template <class E>
 struct expand;
@@ -26,108 +32,188 @@ struct reciprocal_of {
   S s;
 };
 
-template <class Alg>
-constexpr dense_polynomials zero_polynomials() {
-  return dense_polynomials(blade_count<Alg>);
+// Reaching this in constant evaluation means that a fused expression has more than 255 scalar
+// variables (argument slots plus body leaves).
+inline void fused_expression_has_too_many_variables() {}
+
+// The variables of the groups traced so far: group g holds ids group_begin[g] … group_begin[g + 1] - 1.
+struct trace_context {
+  std::vector<std::uint16_t> group_begin;
+
+  // Opens the next group with n variables; returns its first id.
+  constexpr std::size_t open_group(std::size_t n) {
+    const std::size_t first = group_begin.back();
+    if (first + n > max_variables + 1) fused_expression_has_too_many_variables();
+    group_begin.push_back(static_cast<std::uint16_t>(first + n));
+    return first;
+  }
+};
+
+// The raw (uncombined) term counts per blade, saturated: a bound on what a node can produce.
+using term_bound = std::array<std::uint64_t, 64>;
+inline constexpr std::uint64_t bound_cap = std::uint64_t{1} << 40;
+constexpr std::uint64_t saturated(std::uint64_t x) { return x < bound_cap ? x : bound_cap; }
+
+template <class Alg, shape_t S>
+constexpr term_bound shape_bound() {
+  term_bound b{};
+  for (std::size_t k = 0; k < blade_count<Alg>; ++k) b[k] = has_blade(S, k) ? 1 : 0;
+  return b;
+}
+
+// Variables first, …, first + size(S) - 1 on the blades of S.
+template <class Alg, shape_t S>
+constexpr poly_set variables_poly_set(std::size_t first) {
+  poly_set p{buffer<poly_term>(shape_size(S)), buffer<std::uint32_t>(blade_count<Alg> + 1)};
+  for (std::size_t k = 0, slot = 0; k < blade_count<Alg>; ++k) {
+    if (has_blade(S, k)) p.terms[slot] = {variable_monomial(first + slot), 1}, ++slot;
+    p.begin[k + 1] = static_cast<std::uint32_t>(slot);
+  }
+  return p;
 }
 
 template <value V>
 struct expand<leaf<V>> {
+  using algebra = algebra_of<V>;
   static constexpr auto collect(const leaf<V>& n) { return std::tuple<V>(n.v); }
 
   static constexpr std::size_t leaves = 1;
-  static constexpr dense_polynomials run(std::size_t& group) {
-    auto out = zero_polynomials<algebra_of<V>>();
-    const std::size_t g = group++;
-    for (std::size_t k = 0; k < shape_size(shape_of<V>); ++k)
-      out[blade_at(shape_of<V>, k)] = polynomial::variable(static_cast<std::uint16_t>(g * 64 + k));
-    return out;
+  static constexpr std::size_t degree = 1;
+  static constexpr term_bound bound() { return shape_bound<algebra, shape_of<V>>(); }
+  static constexpr poly_set run(trace_context& ctx) {
+    return variables_poly_set<algebra, shape_of<V>>(ctx.open_group(shape_size(shape_of<V>)));
   }
 };
 template <class Alg, shape_t S, std::size_t I>
 struct expand<placeholder<Alg, S, I>> {
+  using algebra = Alg;
   static constexpr auto collect(const placeholder<Alg, S, I>&) { return std::tuple<>(); }
 
   static constexpr std::size_t leaves = 0;
-  static constexpr dense_polynomials run(std::size_t&) {
-    auto out = zero_polynomials<Alg>();
-    for (std::size_t k = 0; k < shape_size(S); ++k)
-      out[blade_at(S, k)] = polynomial::variable(static_cast<std::uint16_t>(I * 64 + k));
-    return out;
-  }
+  static constexpr std::size_t degree = 1;
+  static constexpr term_bound bound() { return shape_bound<Alg, S>(); }
+  static constexpr poly_set run(trace_context& ctx) { return variables_poly_set<Alg, S>(ctx.group_begin[I]); }
 };
 template <class Op, class L, class R>
 struct expand<binary_node<Op, L, R>> {
+  using algebra = typename expand<L>::algebra;
+  static constexpr std::size_t nb = blade_count<algebra>;
   static constexpr auto collect(const binary_node<Op, L, R>& n) {
     return std::tuple_cat(expand<L>::collect(n.l), expand<R>::collect(n.r));
   }
 
   static constexpr std::size_t leaves = expand<L>::leaves + expand<R>::leaves;
-  static constexpr dense_polynomials run(std::size_t& group) {
-    using Alg = typename expr_traits<L>::algebra_type;
-    const auto l = expand<L>::run(group);
-    const auto r = expand<R>::run(group);
-    auto out = zero_polynomials<Alg>();
-    const auto& table = Op::template table<Alg>;
-    for (std::size_t a = 0; a < blade_count<Alg>; ++a) {
-      if (l[a].is_zero()) continue;
-      for (std::size_t b = 0; b < blade_count<Alg>; ++b) {
-        const auto e = table[a * blade_count<Alg> + b];
-        if (e.coef == 0 || r[b].is_zero()) continue;
-        out[e.index].add_product(e.coef, l[a], r[b]);
+  static constexpr std::size_t degree = expand<L>::degree + expand<R>::degree;
+  static constexpr term_bound bound() {
+    const term_bound l = expand<L>::bound(), r = expand<R>::bound();
+    const auto& table = Op::template table<algebra>;
+    term_bound out{};
+    for (std::size_t a = 0; a < nb; ++a)
+      for (std::size_t b = 0; b < nb; ++b)
+        if (const auto e = table[a * nb + b]; e.coef != 0) out[e.index] = saturated(out[e.index] + l[a] * r[b]);
+    return out;
+  }
+  static constexpr poly_set run(trace_context& ctx) {
+    const poly_set l = expand<L>::run(ctx);
+    const poly_set r = expand<R>::run(ctx);
+    const table_entry* const table = Op::template table<algebra>.data();
+    const poly_term *const lt = l.terms.data(), *const rt = r.terms.data();
+    const std::uint32_t *const lb = l.begin.data(), *const rb = r.begin.data();
+    std::size_t raw = 0;
+    for (std::size_t a = 0; a < nb; ++a)
+      if (lb[a] != lb[a + 1])
+        for (std::size_t b = 0; b < nb; ++b)
+          if (table[a * nb + b].coef != 0) raw += (lb[a + 1] - lb[a]) * (rb[b + 1] - rb[b]);
+    term_accumulator acc(raw);
+    for (std::size_t a = 0; a < nb; ++a) {
+      if (lb[a] == lb[a + 1]) continue;
+      for (std::size_t b = 0; b < nb; ++b) {
+        const table_entry e = table[a * nb + b];
+        if (e.coef == 0 || rb[b] == rb[b + 1]) continue;
+        for (std::uint32_t i = lb[a]; i < lb[a + 1]; ++i) {
+          const monomial x = lt[i].key;
+          const long long c = e.coef * lt[i].coef;
+          for (std::uint32_t j = rb[b]; j < rb[b + 1]; ++j) acc.add(e.index, multiply(x, rt[j].key), c * rt[j].coef);
+        }
       }
     }
-    for (auto& p : out) p.normalize();
-    return out;
+    return acc.finish(nb);
   }
 };
 template <class Op, class E>
 struct expand<unary_node<Op, E>> {
+  using algebra = typename expand<E>::algebra;
+  static constexpr std::size_t nb = blade_count<algebra>;
   static constexpr auto collect(const unary_node<Op, E>& n) { return expand<E>::collect(n.e); }
 
   static constexpr std::size_t leaves = expand<E>::leaves;
-  static constexpr dense_polynomials run(std::size_t& group) {
-    using Alg = typename expr_traits<E>::algebra_type;
-    const auto x = expand<E>::run(group);
-    auto out = zero_polynomials<Alg>();
-    const auto& table = Op::template table<Alg>;
-    for (std::size_t a = 0; a < blade_count<Alg>; ++a)
-      if (table[a].coef != 0 && !x[a].is_zero()) out[table[a].index].add_scaled(table[a].coef, x[a]);
-    for (auto& p : out) p.normalize();
+  static constexpr std::size_t degree = expand<E>::degree;
+  static constexpr term_bound bound() {
+    const term_bound x = expand<E>::bound();
+    const auto& table = Op::template table<algebra>;
+    term_bound out{};
+    for (std::size_t a = 0; a < nb; ++a)
+      if (table[a].coef != 0) out[table[a].index] = saturated(out[table[a].index] + x[a]);
     return out;
+  }
+  static constexpr poly_set run(trace_context& ctx) {
+    const poly_set x = expand<E>::run(ctx);
+    const auto& table = Op::template table<algebra>;
+    term_accumulator acc(x.terms.size());
+    const poly_term* const xt = x.terms.data();
+    for (std::size_t a = 0; a < nb; ++a)
+      if (const auto e = table[a]; e.coef != 0)
+        for (std::uint32_t i = x.begin[a]; i < x.begin[a + 1]; ++i) acc.add(e.index, xt[i].key, e.coef * xt[i].coef);
+    return acc.finish(nb);
   }
 };
 template <bool Sub, class L, class R>
 struct expand<sum_node<Sub, L, R>> {
+  using algebra = typename expand<L>::algebra;
+  static constexpr std::size_t nb = blade_count<algebra>;
   static constexpr auto collect(const sum_node<Sub, L, R>& n) {
     return std::tuple_cat(expand<L>::collect(n.l), expand<R>::collect(n.r));
   }
 
   static constexpr std::size_t leaves = expand<L>::leaves + expand<R>::leaves;
-  static constexpr dense_polynomials run(std::size_t& group) {
-    auto l = expand<L>::run(group);
-    const auto r = expand<R>::run(group);
-    for (std::size_t b = 0; b < l.size(); ++b) {
-      l[b].add_scaled(Sub ? -1 : 1, r[b]);
-      l[b].normalize();
-    }
+  static constexpr std::size_t degree = expand<L>::degree > expand<R>::degree ? expand<L>::degree : expand<R>::degree;
+  static constexpr term_bound bound() {
+    term_bound l = expand<L>::bound();
+    const term_bound r = expand<R>::bound();
+    for (std::size_t b = 0; b < nb; ++b) l[b] = saturated(l[b] + r[b]);
     return l;
+  }
+  static constexpr poly_set run(trace_context& ctx) {
+    const poly_set l = expand<L>::run(ctx);
+    const poly_set r = expand<R>::run(ctx);
+    term_accumulator acc(l.terms.size() + r.terms.size());
+    const poly_term *const lt = l.terms.data(), *const rt = r.terms.data();
+    for (std::size_t b = 0; b < nb; ++b) {
+      for (std::uint32_t i = l.begin[b]; i < l.begin[b + 1]; ++i) acc.add(b, lt[i].key, lt[i].coef);
+      for (std::uint32_t i = r.begin[b]; i < r.begin[b + 1]; ++i) acc.add(b, rt[i].key, Sub ? -rt[i].coef : rt[i].coef);
+    }
+    return acc.finish(nb);
   }
 };
 template <class E>
 struct expand<negate_node<E>> {
+  using algebra = typename expand<E>::algebra;
   static constexpr auto collect(const negate_node<E>& n) { return expand<E>::collect(n.e); }
 
   static constexpr std::size_t leaves = expand<E>::leaves;
-  static constexpr dense_polynomials run(std::size_t& group) {
-    auto x = expand<E>::run(group);
-    for (auto& p : x) p = -p;
+  static constexpr std::size_t degree = expand<E>::degree;
+  static constexpr term_bound bound() { return expand<E>::bound(); }
+  static constexpr poly_set run(trace_context& ctx) {
+    poly_set x = expand<E>::run(ctx);
+    for (std::size_t i = 0; i < x.terms.size(); ++i) x.terms[i].coef = -x.terms[i].coef;
     return x;
   }
 };
-// The scalar (or its reciprocal, for a division) is one more variable.
+// The scalar (or its reciprocal, for a division) is one more variable: multiplying every term
+// by it keeps the terms distinct, so nothing is combined.
 template <class E, class S, bool Div>
 struct expand<scaled_node<E, S, Div>> {
+  using algebra = typename expand<E>::algebra;
   static constexpr auto collect(const scaled_node<E, S, Div>& n) {
     if constexpr (Div)
       return std::tuple_cat(expand<E>::collect(n.e), std::tuple<reciprocal_of<S>>(reciprocal_of<S>{n.s}));
@@ -136,10 +222,12 @@ struct expand<scaled_node<E, S, Div>> {
   }
 
   static constexpr std::size_t leaves = expand<E>::leaves + 1;
-  static constexpr dense_polynomials run(std::size_t& group) {
-    auto x = expand<E>::run(group);
-    const polynomial s = polynomial::variable(static_cast<std::uint16_t>(group++ * 64));
-    for (auto& p : x) p = p * s;
+  static constexpr std::size_t degree = expand<E>::degree + 1;
+  static constexpr term_bound bound() { return expand<E>::bound(); }
+  static constexpr poly_set run(trace_context& ctx) {
+    poly_set x = expand<E>::run(ctx);
+    const monomial s = variable_monomial(ctx.open_group(1));
+    for (std::size_t i = 0; i < x.terms.size(); ++i) x.terms[i].key = multiply(x.terms[i].key, s);
     return x;
   }
 };

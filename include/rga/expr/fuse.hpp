@@ -1,8 +1,9 @@
 // rga::fuse: a generic lambda traced at compile time into one minimal straight-line kernel.
 //
-// For each set of argument shapes the lambda runs once in constant evaluation on polynomial
-// scalars (argument i, slot k is one variable; an argument used twice is the same variable), so
-// every result coefficient is an expanded polynomial with like terms combined. Blades whose
+// For each set of argument shapes the lambda runs once on placeholders, which builds an
+// expression tree (expression.hpp). The tree is expanded into one polynomial per blade over
+// numbered variables (expand.hpp: argument i, slot k is one variable; an argument used twice is
+// the same variable), so like terms combine and terms that cancel are gone; blades whose
 // polynomial vanishes leave the result shape. The kernel then evaluates:
 //   nodes:  distinct products of the variables (shared prefixes), one multiply each;
 //   cells:  Σ coef · node for each (result blade, variable of the linear argument);
@@ -10,10 +11,19 @@
 // The "linear argument" is the last argument that appears exactly once in every term (u in
 // X ⟇ u ⟇ ~X); factoring it out is what turns a sandwich into a matrix times a vector. Without
 // one, every cell stands alone. The lambda must be captureless (it is default-constructed).
+//
+// Compile time: a plan is three constant evaluations, each done once. (1) trace: the expansion,
+// into a fixed-capacity list of the result's terms (the capacity is a bound on the raw term count
+// computed from the shapes alone). (2) emit: nodes, terms and cells from that list, into arrays
+// sized by its term count. (3) the same tables copied to their exact sizes, which the kernel
+// reads. Combining like terms and finding shared nodes use hash tables, monomials are 64-bit
+// keys, and the kernel is emitted with braced-list pack expansions (no fold expression grows
+// with the kernel, so clang's nesting limit of 256 does not apply).
 #pragma once
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <tuple>
 #include <utility>
 
@@ -25,30 +35,119 @@ namespace rga {
 
 namespace detail {
 
-inline constexpr std::uint16_t no_node = 0xFFFF;
+inline constexpr std::uint32_t no_node = 0xFFFFFFFF;
 inline constexpr std::uint8_t no_linear = 0xFF;
+// The most result terms a trace holds (its capacity is the smaller of this and the raw bound).
+inline constexpr std::size_t max_fused_terms = 8192;
 
+// Reaching this in constant evaluation means that a fused expression has more than
+// max_fused_terms distinct terms after combining like terms.
+inline void fused_expression_has_too_many_terms() {}
+
+struct traced_term {
+  monomial key = 0;
+  long long coef = 0;
+  std::uint8_t blade = 0;
+};
+template <std::size_t Cap, std::size_t Groups>
+struct trace_result {
+  std::array<traced_term, Cap> terms{};  // by blade, then by monomial
+  std::size_t count = 0;
+  std::array<std::uint16_t, Groups + 1> group_begin{};
+  shape_t shape = 0;
+};
+
+// A node is the product of its parent node (none: 1) and a variable (an index into the
+// gathered variables); a term |coef| · node; a cell Σ ± terms, times operand slot `in`.
 struct fuse_node {
-  std::uint16_t parent = no_node;  // product of parent's variables and var; no_node: var alone
+  std::uint32_t parent = no_node;
   std::uint16_t var = 0;
 };
 struct fuse_term {
-  std::uint16_t node = no_node;  // no_node: the constant 1
-  long long num = 1, den = 1;    // coefficient, num > 0 inside a cell (cell carries the sign)
+  std::uint32_t node = no_node;  // no_node: the constant 1
+  std::uint32_t cell = 0;        // the cell it is summed into
+  long long coef = 1;            // the magnitude; inside a negative cell the cell carries the sign
   bool negative = false;
+  bool first = false;            // the cell's first term (positive unless all are negative)
 };
 struct fuse_cell {
-  std::uint8_t linear_slot = no_linear;  // slot of the linear argument, or none
-  bool negative = false;
-  std::uint16_t begin = 0, end = 0;
+  std::uint8_t out = 0;          // result slot
+  std::uint8_t in = no_linear;   // slot of the linear argument, or none
+  bool negative = false;         // every term is negative: the cell holds the magnitude
+  bool first = false;            // the first cell of its result slot (positive unless all are negative)
+  std::uint32_t begin = 0, end = 0;  // its terms
+};
+struct fuse_variable {
+  std::uint16_t group = 0;  // argument, or body leaf
+  std::uint8_t slot = 0;
+};
+struct fuse_sizes {
+  std::size_t nodes = 0, terms = 0, cells = 0, vars = 0;
 };
 
-// What a traced kernel needs, with sizes from a first pass.
-struct fuse_sizes {
-  shape_t shape = 0;
-  std::size_t nodes = 0, terms = 0, cells = 0;
-  std::size_t linear_arg = 0xFF;
+template <std::size_t Nodes, std::size_t Terms, std::size_t Cells, std::size_t Vars, std::size_t Size>
+struct fuse_tables {
+  std::array<fuse_node, Nodes> nodes{};
+  std::array<fuse_term, Terms> terms{};
+  std::array<fuse_cell, Cells> cells{};         // by result slot; in each, positive cells first
+  std::array<fuse_variable, Vars> vars{};       // the variables the nodes use, by id
+  std::array<std::uint32_t, Size + 1> out_begin{};  // the cells of each result slot
+  fuse_sizes n{};
 };
+
+// The per-item steps of a kernel. A node: its variable alone, or its parent times it.
+template <class T, bool HasParent>
+constexpr void fuse_node_value(T& q, const T* parent, const T& var) {
+  if constexpr (HasParent)
+    q = T(*parent * var);
+  else
+    q = var;
+}
+// |coef| · node, without a multiply for 1 and 2; the constant |coef| for a term without a node.
+template <class T, long long Coef, bool HasNode>
+constexpr T fuse_term_value(const T* node) {
+  if constexpr (!HasNode)
+    return T(static_cast<int>(Coef));
+  else if constexpr (Coef == 1)
+    return *node;
+  else if constexpr (Coef == 2)
+    return T(*node + *node);
+  else
+    return T(T(static_cast<int>(Coef)) * *node);
+}
+// A term into its cell: the first term starts the cell, the others add or subtract.
+template <class T, long long Coef, bool First, bool Negative, bool HasNode>
+constexpr void fuse_add_term(T& cell, const T* node) {
+  if constexpr (First)
+    cell = fuse_term_value<T, Coef, HasNode>(node);
+  else if constexpr (Negative)
+    cell = cell - fuse_term_value<T, Coef, HasNode>(node);
+  else
+    cell = cell + fuse_term_value<T, Coef, HasNode>(node);
+}
+// A cell (times its operand slot) into its result slot; a negative cell holds its magnitude.
+template <class R, bool First, bool Negative, class C, class U>
+constexpr void fuse_add_cell(R& out, const C& cell, const U& u) {
+  if constexpr (First) {
+    out = R(cell * u);
+    if constexpr (Negative) out = -out;
+  } else if constexpr (Negative) {
+    out = out - cell * u;
+  } else {
+    out = out + cell * u;
+  }
+}
+template <class R, bool First, bool Negative, class C>
+constexpr void fuse_add_cell(R& out, const C& cell) {
+  if constexpr (First) {
+    out = R(cell);
+    if constexpr (Negative) out = -out;
+  } else if constexpr (Negative) {
+    out = out - cell;
+  } else {
+    out = out + cell;
+  }
+}
 
 template <class F, class Alg, shape_t... S>
 struct fuse_plan {
@@ -61,234 +160,266 @@ struct fuse_plan {
   }(std::make_index_sequence<nargs>{})));
   static_assert(std::is_same_v<typename expr_traits<tree>::algebra_type, Alg>,
                 "rga::fuse: the lambda must return a value of its arguments' algebra");
+  static_assert(expand<tree>::degree <= max_degree,
+                "rga::fuse: the expanded expression has terms of degree above 8 (max_degree): fuse a "
+                "smaller part of it and compose the rest");
 
-  static constexpr dense_polynomials trace() {
-    std::size_t group = nargs;
-    return expand<tree>::run(group);
-  }
-
-  // The last argument that occurs exactly once in every term, or 0xFF.
-  static constexpr std::size_t find_linear(const dense_polynomials& p) {
-    for (std::size_t a = nargs; a-- > 0;) {
-      bool ok = true, any = false;
-      for (const auto& poly : p)
-        for (const auto& m : poly.terms) {
-          int n = 0;
-          for (std::size_t v = 0; v < m.degree; ++v) n += (m.vars[v] / 64 == a);
-          ok = ok && n == 1;
-          any = true;
-        }
-      if (ok && any) return a;
-    }
-    return 0xFF;
-  }
-
-  // The flattened kernel in transient storage.
-  struct kernel {
-    shape_t shape = 0;
-    std::size_t linear_arg = 0xFF;
-    std::vector<fuse_node> nodes;
-    std::vector<fuse_term> terms;
-    std::vector<fuse_cell> cells;
-    std::vector<std::uint16_t> out_begin;
-  };
-
-  static constexpr std::uint16_t node_for(kernel& k, const std::array<std::uint16_t, max_degree>& vars, std::size_t n) {
-    std::uint16_t parent = no_node;
-    for (std::size_t i = 0; i < n; ++i) {
-      std::uint16_t found = no_node;
-      for (std::size_t j = 0; j < k.nodes.size(); ++j)
-        if (k.nodes[j].parent == parent && k.nodes[j].var == vars[i]) found = static_cast<std::uint16_t>(j);
-      if (found == no_node) {
-        k.nodes.push_back({parent, vars[i]});
-        found = static_cast<std::uint16_t>(k.nodes.size() - 1);
-      }
-      parent = found;
-    }
-    return parent;
-  }
-
-  static constexpr kernel build() {
-    const auto p = trace();
-    kernel k;
-    k.linear_arg = find_linear(p);
-    for (std::size_t b = 0; b < nb; ++b)
-      if (!p[b].is_zero()) k.shape |= shape_t{1} << b;
-    constexpr std::array<shape_t, nargs> arg_shapes{S...};
-    const std::size_t nlin = k.linear_arg == 0xFF ? 1 : shape_size(arg_shapes[k.linear_arg]);
-    for (std::size_t b = 0; b < nb; ++b) {
-      if (p[b].is_zero()) continue;
-      k.out_begin.push_back(static_cast<std::uint16_t>(k.cells.size()));
-      // one pass: each term goes to the cell of its linear-argument slot
-      std::vector<std::vector<fuse_term>> bucket(nlin);
-      for (const auto& m : p[b].terms) {
-        std::array<std::uint16_t, max_degree> rest{};
-        std::size_t nr = 0, slot = 0;
-        for (std::size_t v = 0; v < m.degree; ++v) {
-          if (k.linear_arg != 0xFF && m.vars[v] / 64 == k.linear_arg)
-            slot = m.vars[v] % 64;
-          else
-            rest[nr++] = m.vars[v];
-        }
-        fuse_term t;
-        t.node = node_for(k, rest, nr);
-        t.negative = m.coef.num < 0;
-        t.num = t.negative ? -m.coef.num : m.coef.num;
-        t.den = m.coef.den;
-        bucket[slot].push_back(t);
-      }
-      // positive cells first, then the all-negative ones (which carry their sign outside)
-      for (int want_negative = 0; want_negative <= 1; ++want_negative)
-        for (std::size_t lin = 0; lin < nlin; ++lin) {
-          const auto& cell_terms = bucket[lin];
-          bool all_negative = true;
-          for (const auto& t : cell_terms) all_negative = all_negative && t.negative;
-          if (cell_terms.empty() || all_negative != (want_negative == 1)) continue;
-          fuse_cell c;
-          c.linear_slot = k.linear_arg == 0xFF ? no_linear : static_cast<std::uint8_t>(lin);
-          c.negative = all_negative;
-          c.begin = static_cast<std::uint16_t>(k.terms.size());
-          for (int positive = 1; positive >= 0; --positive)
-            for (auto t : cell_terms) {
-              if (all_negative) t.negative = false;
-              if (t.negative != (positive == 1)) k.terms.push_back(t);
-            }
-          c.end = static_cast<std::uint16_t>(k.terms.size());
-          k.cells.push_back(c);
-        }
-    }
-    k.out_begin.push_back(static_cast<std::uint16_t>(k.cells.size()));
-    return k;
-  }
-
-  static constexpr fuse_sizes sizes = [] {
-    const kernel k = build();
-    return fuse_sizes{k.shape, k.nodes.size(), k.terms.size(), k.cells.size(), k.linear_arg};
+  static constexpr std::size_t groups = nargs + expand<tree>::leaves;
+  static constexpr std::size_t capacity = [] {
+    const term_bound b = expand<tree>::bound();
+    std::uint64_t total = 0;
+    for (std::size_t k = 0; k < nb; ++k) total = saturated(total + b[k]);
+    return total < max_fused_terms ? static_cast<std::size_t>(total) : max_fused_terms;
   }();
-  static constexpr shape_t shape = sizes.shape;
+
+  // ---- (1) trace ----
+  static constexpr trace_result<capacity, groups> trace() {
+    constexpr std::array<shape_t, nargs> arg_shapes{S...};
+    trace_context ctx;
+    ctx.group_begin.push_back(1);
+    for (std::size_t a = 0; a < nargs; ++a) ctx.open_group(shape_size(arg_shapes[a]));
+    poly_set p = expand<tree>::run(ctx);
+    sort_terms(p);
+    trace_result<capacity, groups> r{};
+    if (p.terms.size() > capacity) fused_expression_has_too_many_terms();
+    const poly_term* const pt = p.terms.data();
+    for (std::size_t b = 0; b < nb; ++b) {
+      if (p.count(b) != 0) r.shape |= shape_t{1} << b;
+      for (std::uint32_t i = p.begin[b]; i < p.begin[b + 1]; ++i)
+        r.terms[r.count++] = {pt[i].key, pt[i].coef, static_cast<std::uint8_t>(b)};
+    }
+    for (std::size_t g = 0; g <= groups; ++g) r.group_begin[g] = ctx.group_begin[g];
+    return r;
+  }
+  static constexpr auto traced = trace();
+  static constexpr shape_t shape = traced.shape;
   static constexpr std::size_t size = shape_size(shape);
 
-  struct tables {
-    std::array<fuse_node, sizes.nodes> nodes{};
-    std::array<fuse_term, sizes.terms> terms{};
-    std::array<fuse_cell, sizes.cells> cells{};
-    std::array<std::uint16_t, size + 1> out_begin{};
+  // The last argument that occurs exactly once in every term, or no_linear.
+  static constexpr std::size_t find_linear() {
+    for (std::size_t a = nargs; a-- > 0;) {
+      const std::size_t lo = traced.group_begin[a], hi = traced.group_begin[a + 1];
+      bool ok = traced.count > 0;
+      for (std::size_t t = 0; ok && t < traced.count; ++t) {
+        std::size_t n = 0;
+        const monomial m = traced.terms[t].key;
+        for (std::size_t v = 0; v < degree_of(m); ++v) n += variable_at(m, v) >= lo && variable_at(m, v) < hi;
+        ok = n == 1;
+      }
+      if (ok) return a;
+    }
+    return no_linear;
+  }
+  static constexpr std::size_t linear_arg = find_linear();
+
+  // ---- (2) emit ----
+  static constexpr std::size_t max_nodes = traced.count * (expand<tree>::degree == 0 ? 1 : expand<tree>::degree);
+  static constexpr std::size_t variable_count = traced.group_begin[groups] - 1;
+  using emitted_tables = fuse_tables<max_nodes, traced.count, traced.count, variable_count, size>;
+
+  // Prefix monomials to node indices (shared prefixes are one node): a hash table.
+  struct node_builder {
+    emitted_tables& k;
+    buffer<monomial> keys;
+    buffer<std::uint32_t> index;  // node + 1; 0: empty
+    std::size_t mask;
+    int shift;
+
+    constexpr explicit node_builder(emitted_tables& tables) : k(tables) {
+      std::size_t n = 16;
+      while (n < 2 * max_nodes) n *= 2;
+      keys = buffer<monomial>(n);
+      index = buffer<std::uint32_t>(n);
+      mask = n - 1;
+      shift = 64 - std::countr_zero(n);
+    }
+
+    constexpr std::uint32_t node_of(monomial m) {
+      if (m == 0) return no_node;
+      monomial* const key = keys.data();
+      std::uint32_t* const at = index.data();
+      auto h = static_cast<std::size_t>((m * 0x9E3779B97F4A7C15ULL) >> shift);
+      while (at[h] != 0 && key[h] != m) h = (h + 1) & mask;
+      if (at[h] != 0) return at[h] - 1;
+      const std::size_t d = degree_of(m);
+      const std::uint32_t parent = node_of(monomial_prefix(m, d - 1));
+      while (at[h] != 0) h = (h + 1) & mask;  // the parent may have taken slot h
+      const auto id = static_cast<std::uint32_t>(k.n.nodes++);
+      k.nodes[id] = {parent, variable_at(m, d - 1)};
+      key[h] = m;
+      at[h] = id + 1;
+      return id;
+    }
   };
+
+  struct split_term {
+    monomial rest = 0;  // the term without its linear variable
+    long long coef = 0;
+    std::uint8_t slot = 0;
+  };
+
+  static constexpr emitted_tables emit() {
+    emitted_tables k{};
+    node_builder nodes(k);
+    constexpr std::array<shape_t, nargs> arg_shapes{S...};
+    constexpr bool has_linear = linear_arg != no_linear;
+    constexpr std::size_t lo = has_linear ? traced.group_begin[linear_arg] : 0;
+    constexpr std::size_t nlin = has_linear ? shape_size(arg_shapes[linear_arg]) : 1;
+
+    buffer<split_term> split_buffer(traced.count);
+    buffer<std::uint32_t> start_buffer(nlin + 1), next_buffer(nlin), order_buffer(traced.count);
+    split_term* const split = split_buffer.data();
+    std::uint32_t *const start = start_buffer.data(), *const next = next_buffer.data(), *const order = order_buffer.data();
+    const traced_term* const terms = traced.terms.data();
+    std::size_t first = 0;
+    for (std::size_t s = 0; s < size; ++s) {
+      k.out_begin[s] = static_cast<std::uint32_t>(k.n.cells);
+      const std::size_t blade = blade_at(shape, s);
+      std::size_t last = first;
+      while (last < traced.count && terms[last].blade == blade) ++last;
+      // this blade's terms by linear slot (a stable counting sort)
+      for (std::size_t j = 0; j <= nlin; ++j) start[j] = 0;
+      for (std::size_t t = first; t < last; ++t) {
+        split_term x{terms[t].key, terms[t].coef, 0};
+        if constexpr (has_linear)
+          for (std::size_t v = 0; v < degree_of(x.rest); ++v)
+            if (const std::size_t id = variable_at(x.rest, v); id >= lo && id < lo + nlin) {
+              x.slot = static_cast<std::uint8_t>(id - lo);
+              x.rest = remove_variable(x.rest, v);
+              break;
+            }
+        split[t] = x;
+        ++start[x.slot + 1];
+      }
+      for (std::size_t j = 0; j < nlin; ++j) start[j + 1] += start[j];
+      for (std::size_t j = 0; j < nlin; ++j) next[j] = start[j];
+      for (std::size_t t = first; t < last; ++t) order[next[split[t].slot]++] = static_cast<std::uint32_t>(t);
+      // positive cells first, then the all-negative ones (which carry their sign outside)
+      for (int want_negative = 0; want_negative <= 1; ++want_negative)
+        for (std::size_t j = 0; j < nlin; ++j) {
+          if (start[j] == start[j + 1]) continue;
+          bool all_negative = true;
+          for (std::size_t i = start[j]; i < start[j + 1]; ++i) all_negative = all_negative && split[order[i]].coef < 0;
+          if (all_negative != (want_negative == 1)) continue;
+          fuse_cell c;
+          c.out = static_cast<std::uint8_t>(s);
+          c.in = has_linear ? static_cast<std::uint8_t>(j) : no_linear;
+          c.negative = all_negative;
+          c.first = k.n.cells == k.out_begin[s];
+          c.begin = static_cast<std::uint32_t>(k.n.terms);
+          for (int positive = 1; positive >= 0; --positive)
+            for (std::size_t i = start[j]; i < start[j + 1]; ++i) {
+              const split_term& x = split[order[i]];
+              const bool negative = x.coef < 0 && !all_negative;
+              if (negative == (positive == 1)) continue;
+              k.terms[k.n.terms] = {nodes.node_of(x.rest), static_cast<std::uint32_t>(k.n.cells),
+                                    x.coef < 0 ? -x.coef : x.coef, negative, k.n.terms == c.begin};
+              ++k.n.terms;
+            }
+          c.end = static_cast<std::uint32_t>(k.n.terms);
+          k.cells[k.n.cells++] = c;
+        }
+      first = last;
+    }
+    k.out_begin[size] = static_cast<std::uint32_t>(k.n.cells);
+    // the variables the nodes use, numbered in id order; node.var becomes that number
+    buffer<std::uint16_t> number(variable_count + 1);
+    for (std::size_t i = 0; i < k.n.nodes; ++i) number[k.nodes[i].var] = 1;
+    for (std::size_t id = 1, g = 0; id <= variable_count; ++id) {
+      while (traced.group_begin[g + 1] <= id) ++g;
+      if (number[id] == 0) continue;
+      number[id] = static_cast<std::uint16_t>(k.n.vars);
+      k.vars[k.n.vars++] = {static_cast<std::uint16_t>(g), static_cast<std::uint8_t>(id - traced.group_begin[g])};
+    }
+    for (std::size_t i = 0; i < k.n.nodes; ++i) k.nodes[i].var = number[k.nodes[i].var];
+    return k;
+  }
+  static constexpr emitted_tables emitted = emit();
+
+  // ---- (3) the tables at their exact sizes ----
+  static constexpr fuse_sizes n = emitted.n;
+  using tables = fuse_tables<n.nodes, n.terms, n.cells, n.vars, size>;
   static constexpr tables data = [] {
-    const kernel k = build();
     tables t{};
-    for (std::size_t i = 0; i < t.nodes.size(); ++i) t.nodes[i] = k.nodes[i];
-    for (std::size_t i = 0; i < t.terms.size(); ++i) t.terms[i] = k.terms[i];
-    for (std::size_t i = 0; i < t.cells.size(); ++i) t.cells[i] = k.cells[i];
-    for (std::size_t i = 0; i < t.out_begin.size(); ++i) t.out_begin[i] = k.out_begin[i];
+    for (std::size_t i = 0; i < n.nodes; ++i) t.nodes[i] = emitted.nodes[i];
+    for (std::size_t i = 0; i < n.terms; ++i) t.terms[i] = emitted.terms[i];
+    for (std::size_t i = 0; i < n.cells; ++i) t.cells[i] = emitted.cells[i];
+    for (std::size_t i = 0; i < n.vars; ++i) t.vars[i] = emitted.vars[i];
+    for (std::size_t i = 0; i <= size; ++i) t.out_begin[i] = emitted.out_begin[i];
+    t.n = n;
     return t;
   }();
 
   // ---- evaluation ----
-  template <class T, std::uint16_t V, class Tuple>
+  // Each stage is one function with one pack expansion over its items; the per-item helpers
+  // (below the plan) depend on the scalar type and the item's constants alone, so kernels share
+  // their instantiations (compile time grows with the number of functions, not of terms).
+
+  // Variable V of the tables from the tuple of arguments and body leaves (indexed by group).
+  template <class T, std::size_t V, class Tuple>
   static constexpr T variable(const Tuple& args) {
-    const auto& x = std::get<V / 64>(args);
+    constexpr fuse_variable var = data.vars[V];
+    const auto& x = std::get<var.group>(args);
     using X = std::remove_cvref_t<decltype(x)>;
     if constexpr (value<X>)
-      return T(get_slot<V % 64>(x));
+      return T(*slot_pointers(x).p[var.slot]);
     else if constexpr (requires { x.s; typename X::reciprocal_tag; })
       return T(T(1) / T(x.s));
     else
       return T(x);  // a scalar leaf
   }
 
-  template <class T, class Tuple>
-  static constexpr std::array<T, sizes.nodes> eval_nodes(const Tuple& args) {
-    std::array<T, sizes.nodes> q{};
-    [&]<std::size_t... N>(std::index_sequence<N...>) {
-      (
-          [&] {
-            constexpr fuse_node n = data.nodes[N];
-            if constexpr (n.parent == no_node)
-              q[N] = variable<T, n.var>(args);
-            else
-              q[N] = T(q[n.parent] * variable<T, n.var>(args));
-          }(),
-          ...);
-    }(std::make_index_sequence<sizes.nodes>{});
-    return q;
+  // Stage 1: every cell, from all arguments but the linear one (which `args` may lack). Each pack
+  // is expanded in a braced list (evaluated in order), not a fold expression, so clang's nesting
+  // limit of 256 does not bound the number of variables, nodes or terms.
+  template <class T, class Tuple, class Cells, std::size_t... V, std::size_t... N, std::size_t... K>
+  static constexpr void eval_cells(const Tuple& args, Cells& cells, std::index_sequence<V...>, std::index_sequence<N...>,
+                                   std::index_sequence<K...>) {
+    std::array<T, n.vars> v{};
+    std::array<T, n.nodes> q{};
+    T* const vp = v.data();
+    T* const qp = q.data();
+    T* const cp = cells.data();
+    (void)args, (void)vp, (void)qp, (void)cp;
+    [[maybe_unused]] const int gathered[] = {0, (void(vp[V] = variable<T, V>(args)), 0)...};
+    [[maybe_unused]] const int multiplied[] = {
+        0, (fuse_node_value<T, data.nodes[N].parent != no_node>(
+                qp[N], qp + (data.nodes[N].parent == no_node ? 0 : data.nodes[N].parent), vp[data.nodes[N].var]),
+            0)...};
+    [[maybe_unused]] const int summed[] = {
+        0, (fuse_add_term<T, data.terms[K].coef, data.terms[K].first, data.terms[K].negative, data.terms[K].node != no_node>(
+                cp[data.terms[K].cell], qp + (data.terms[K].node == no_node ? 0 : data.terms[K].node)),
+            0)...};
+  }
+  template <class T, class Tuple, class Cells>
+  static constexpr void eval_cells(const Tuple& args, Cells& cells) {
+    eval_cells<T>(args, cells, std::make_index_sequence<n.vars>{}, std::make_index_sequence<n.nodes>{},
+                  std::make_index_sequence<n.terms>{});
   }
 
-  // |coef| · node, without a multiply for 1 and 2.
-  template <class T, fuse_term Tm>
-  static constexpr T term_value(const std::array<T, sizes.nodes>& q) {
-    const T base = Tm.node == no_node ? T(1) : q[Tm.node == no_node ? 0 : Tm.node];
-    if constexpr (Tm.num == 1 && Tm.den == 1) {
-      if constexpr (Tm.node == no_node) return T(1); else return base;
-    } else if constexpr (Tm.num == 2 && Tm.den == 1 && Tm.node != no_node) {
-      return T(base + base);
-    } else if constexpr (Tm.den == 1) {
-      if constexpr (Tm.node == no_node) return T(static_cast<int>(Tm.num)); else return T(T(static_cast<int>(Tm.num)) * base);
+  // Stage 2: the result, Σ ± cell · u_in (or ± cell, without a linear argument) per result slot,
+  // in R (the cells' scalar combined with u's).
+  template <class R, class Cells, class U, std::size_t... C>
+  static constexpr auto eval_result(const Cells& cells, const U& u, std::index_sequence<C...>) {
+    std::array<R, size> r;  // every slot is assigned by its first cell
+    R* const rp = r.data();
+    (void)rp, (void)cells, (void)u;
+    if constexpr (linear_arg == no_linear) {
+      [[maybe_unused]] const int summed[] = {
+          0, (fuse_add_cell<R, data.cells[C].first, data.cells[C].negative>(rp[data.cells[C].out], cells[C]), 0)...};
     } else {
-      return T(T(static_cast<int>(Tm.num)) * base / T(static_cast<int>(Tm.den)));
+      const auto pu = slot_pointers(u);
+      [[maybe_unused]] const int summed[] = {
+          0, (fuse_add_cell<R, data.cells[C].first, data.cells[C].negative>(rp[data.cells[C].out], cells[C],
+                                                                            *pu.p[data.cells[C].in]),
+              0)...};
     }
+    return make_result<Alg, R, shape>(r);
   }
-
-  template <class T, std::size_t C>
-  static constexpr T eval_cell(const std::array<T, sizes.nodes>& q) {
-    constexpr fuse_cell c = data.cells[C];
-    T acc = term_value<T, data.terms[c.begin]>(q);
-    [&]<std::size_t... K>(std::index_sequence<K...>) {
-      (
-          [&] {
-            constexpr fuse_term t = data.terms[c.begin + 1 + K];
-            if constexpr (t.negative)
-              acc = acc - term_value<T, t>(q);
-            else
-              acc = acc + term_value<T, t>(q);
-          }(),
-          ...);
-    }(std::make_index_sequence<c.end - c.begin - 1>{});
-    return acc;
-  }
-
-  // Stage 1: every cell, from all arguments but the linear one.
-  template <class T, class Tuple>
-  static constexpr std::array<T, sizes.cells> eval_cells(const Tuple& args) {
-    const auto q = eval_nodes<T>(args);
-    return [&]<std::size_t... C>(std::index_sequence<C...>) {
-      return std::array<T, sizes.cells>{eval_cell<T, C>(q)...};
-    }(std::make_index_sequence<sizes.cells>{});
-  }
-
-  template <class T, std::size_t C, class Tuple>
-  static constexpr T cell_times_linear(const std::array<T, sizes.cells>& cells, const Tuple& args) {
-    constexpr fuse_cell c = data.cells[C];
-    if constexpr (c.linear_slot == no_linear)
-      return cells[C];
-    else
-      return T(cells[C] * T(get_slot<c.linear_slot>(std::get<sizes.linear_arg>(args))));
-  }
-
-  template <class T, std::size_t Out, class Tuple>
-  static constexpr T eval_output(const std::array<T, sizes.cells>& cells, const Tuple& args) {
-    constexpr std::size_t b = data.out_begin[Out], e = data.out_begin[Out + 1];
-    T acc = cell_times_linear<T, b>(cells, args);
-    if constexpr (data.cells[b].negative) acc = -acc;
-    [&]<std::size_t... K>(std::index_sequence<K...>) {
-      (
-          [&] {
-            if constexpr (data.cells[b + 1 + K].negative)
-              acc = acc - cell_times_linear<T, b + 1 + K>(cells, args);
-            else
-              acc = acc + cell_times_linear<T, b + 1 + K>(cells, args);
-          }(),
-          ...);
-    }(std::make_index_sequence<e - b - 1>{});
-    return acc;
-  }
-
-  // Stage 2: the result from the cells and the linear argument.
-  template <class T, class Tuple>
-  static constexpr auto eval_result(const std::array<T, sizes.cells>& cells, const Tuple& args) {
-    return [&]<std::size_t... R>(std::index_sequence<R...>) {
-      return make_result<Alg, T, shape>(std::array<T, size>{eval_output<T, R>(cells, args)...});
-    }(std::make_index_sequence<size>{});
+  // u: the linear argument (any value when there is none).
+  template <class R, class Cells, class U>
+  static constexpr auto eval_result(const Cells& cells, const U& u) {
+    return eval_result<R>(cells, u, std::make_index_sequence<n.cells>{});
   }
 };
 
@@ -325,7 +456,12 @@ struct fused {
       return F{}(placeholder<Alg, shape_of<Args>, I>{}...);
     }(std::index_sequence_for<Args...>{}));
     const auto all = std::tuple_cat(std::tie(args...), detail::collect_leaves(tree));
-    return Plan::template eval_result<T>(Plan::template eval_cells<T>(all), all);
+    std::array<T, Plan::n.cells> cells{};
+    Plan::template eval_cells<T>(all, cells);
+    if constexpr (Plan::linear_arg == detail::no_linear)
+      return Plan::template eval_result<T>(cells, 0);
+    else
+      return Plan::template eval_result<T>(cells, std::get<Plan::linear_arg>(all));
   }
 };
 

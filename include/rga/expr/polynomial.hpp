@@ -1,175 +1,197 @@
-// The tracing scalar of rga::fuse: a polynomial with exact rational coefficients over variables
-// (argument, slot), usable in constant evaluation (its terms live in a transient std::vector).
-// Running an rga computation on it yields each result coefficient as an expanded polynomial with
-// like terms combined, so terms that cancel are gone.
+// The tracing arithmetic of rga::fuse: polynomials with integer coefficients over numbered
+// variables, for constant evaluation.
+//
+// A monomial is one 64-bit key: its variables (ids 1 … 255, repeated for powers) sorted
+// ascending from the most significant byte down, unused low bytes zero. So the degree is the
+// number of non-zero bytes (at most max_degree = 8), the product of two monomials is a merge of
+// two sorted byte lists, a prefix of the variable list is the key with its low bytes masked, and
+// comparing keys as integers orders monomials lexicographically.
+//
+// A poly_set holds one polynomial per basis blade as one flat list of terms grouped by blade.
+// Like terms are combined by a term_accumulator: an open-addressing hash table keyed by
+// (blade, monomial), sized from the number of raw terms it will receive, so combining costs a
+// few steps per raw term (no sorting of raw terms).
+//
+// Coefficients are integers: the Cayley tables have integer entries, and every scalar of a fused
+// body (a factor 0.5, a divisor's reciprocal) is a variable, not a coefficient.
+//
+// Everything here is written for the constant evaluator's step counters (clang stops at
+// 1,048,576 steps per evaluation): the storage is a value-initialized new[] (std::vector costs
+// clang 20 to 40 steps per element filled or appended), and hot loops index raw pointers.
 #pragma once
 
-#include <algorithm>
-#include <array>
+#include <bit>
+#include <cstddef>
 #include <cstdint>
-#include <utility>
-#include <vector>
 
 namespace rga::detail {
 
 inline constexpr std::size_t max_degree = 8;
+inline constexpr std::size_t max_variables = 255;
 
-constexpr long long gcd_ll(long long a, long long b) {
-  if (a < 0) a = -a;
-  if (b < 0) b = -b;
-  while (b != 0) {
-    const long long t = a % b;
-    a = b;
-    b = t;
+using monomial = std::uint64_t;
+
+constexpr std::size_t degree_of(monomial m) {
+  return m == 0 ? 0 : 8 - static_cast<std::size_t>(std::countr_zero(m)) / 8;
+}
+constexpr monomial variable_monomial(std::size_t v) { return static_cast<monomial>(v) << 56; }
+// The i-th smallest variable of m (i < degree_of(m)).
+constexpr std::uint8_t variable_at(monomial m, std::size_t i) { return static_cast<std::uint8_t>(m >> (56 - 8 * i)); }
+// The first n variables of m.
+constexpr monomial monomial_prefix(monomial m, std::size_t n) { return n == 0 ? 0 : m & (~monomial{0} << (64 - 8 * n)); }
+// m without its i-th variable.
+constexpr monomial remove_variable(monomial m, std::size_t i) {
+  const monomial below = i + 1 < 8 ? m << (8 * (i + 1)) : 0;
+  return monomial_prefix(m, i) | (below >> (8 * i));
+}
+// The product of two monomials whose degrees sum to at most max_degree: y's variables inserted
+// one by one into x's sorted list, each insertion starting where the previous one ended.
+constexpr monomial multiply(monomial x, monomial y) {
+  std::size_t k = 0;              // variables of x before the insertion point
+  std::size_t d = degree_of(x);   // the degree of x so far
+  for (; y != 0; y <<= 8) {
+    const monomial v = y >> 56;
+    while (k < d && ((x >> (56 - 8 * k)) & 0xFF) <= v) ++k;
+    const monomial head = monomial_prefix(x, k);
+    x = head | (v << (56 - 8 * k)) | ((x ^ head) >> 8);
+    ++k;
+    ++d;
   }
-  return a;
+  return x;
 }
 
-struct rational {
-  long long num = 0, den = 1;
-  constexpr rational() = default;
-  constexpr rational(long long n, long long d = 1) : num(n), den(d) {
-    if (den < 0) num = -num, den = -den;
-    const long long g = gcd_ll(num, den);
-    if (g > 1) num /= g, den /= g;
+// An owning array of n value-initialized elements, move-only.
+template <class T>
+class buffer {
+ public:
+  constexpr buffer() = default;
+  constexpr explicit buffer(std::size_t n) : data_(n == 0 ? nullptr : new T[n]{}), size_(n) {}
+  constexpr buffer(buffer&& o) noexcept : data_(o.data_), size_(o.size_) {
+    o.data_ = nullptr;
+    o.size_ = 0;
   }
-  // Integer fast paths: no gcd (tracing spends most of its steps here).
-  constexpr rational operator+(const rational& o) const {
-    if (den == 1 && o.den == 1) return whole(num + o.num);
-    return {num * o.den + o.num * den, den * o.den};
-  }
-  constexpr rational operator*(const rational& o) const {
-    if (den == 1 && o.den == 1) return whole(num * o.num);
-    return {num * o.num, den * o.den};
-  }
-  static constexpr rational whole(long long n) {
-    rational r;
-    r.num = n;
-    return r;
-  }
-  constexpr rational operator-() const { return {-num, den}; }
-  constexpr bool operator==(const rational&) const = default;
-};
-
-// A variable is (argument index, storage slot), packed as argument * 64 + slot.
-struct monomial {
-  std::array<std::uint16_t, max_degree> vars{};  // sorted ascending, `degree` used
-  std::uint8_t degree = 0;
-  rational coef{};
-  std::uint64_t key0 = 0, key1 = 0;  // the variables packed, for cheap comparisons
-
-  constexpr void pack() {
-    key0 = key1 = 0;
-    for (std::size_t i = 0; i < max_degree; ++i) (i < 4 ? key0 : key1) = ((i < 4 ? key0 : key1) << 16) | vars[i];
-  }
-  constexpr bool same_vars(const monomial& o) const { return degree == o.degree && key0 == o.key0 && key1 == o.key1; }
-  constexpr bool vars_less(const monomial& o) const {
-    if (degree != o.degree) return degree < o.degree;
-    if (key0 != o.key0) return key0 < o.key0;
-    return key1 < o.key1;
-  }
-};
-
-// Reaching this in constant evaluation means a fused expression has a term of degree above max_degree.
-inline void fused_expression_degree_too_high() {}
-
-struct polynomial {
-  std::vector<monomial> terms;
-
-  constexpr polynomial() = default;
-  // Spelled out: g++ 12 double-frees a std::array of these in constant evaluation when the copy
-  // operations are implicit.
-  constexpr polynomial(const polynomial& o) : terms(o.terms) {}
-  constexpr polynomial(polynomial&& o) noexcept : terms(std::move(o.terms)) {}
-  constexpr polynomial& operator=(const polynomial& o) {
-    terms = o.terms;
+  constexpr buffer& operator=(buffer&& o) noexcept {
+    if (this != &o) {
+      delete[] data_;
+      data_ = o.data_;
+      size_ = o.size_;
+      o.data_ = nullptr;
+      o.size_ = 0;
+    }
     return *this;
   }
-  constexpr polynomial& operator=(polynomial&& o) noexcept {
-    terms = std::move(o.terms);
-    return *this;
+  buffer(const buffer&) = delete;
+  buffer& operator=(const buffer&) = delete;
+  constexpr ~buffer() { delete[] data_; }
+
+  constexpr T* data() { return data_; }
+  constexpr const T* data() const { return data_; }
+  constexpr std::size_t size() const { return size_; }
+  constexpr T& operator[](std::size_t i) { return data_[i]; }
+  constexpr const T& operator[](std::size_t i) const { return data_[i]; }
+
+ private:
+  T* data_ = nullptr;
+  std::size_t size_ = 0;
+};
+
+struct poly_term {
+  monomial key = 0;
+  long long coef = 0;
+};
+
+// One polynomial per blade: the terms of blade b are terms[begin[b]] … terms[begin[b + 1] - 1].
+struct poly_set {
+  buffer<poly_term> terms;
+  buffer<std::uint32_t> begin;  // blade count + 1 entries
+
+  constexpr std::size_t count(std::size_t b) const { return begin[b + 1] - begin[b]; }
+  constexpr std::size_t blades() const { return begin.size() - 1; }
+};
+
+constexpr poly_set empty_poly_set(std::size_t blades) { return {buffer<poly_term>(), buffer<std::uint32_t>(blades + 1)}; }
+
+// Sums terms into (blade, monomial) cells; finish() drops zero sums and groups the rest by blade,
+// in the order in which each (blade, monomial) first arrived.
+class term_accumulator {
+ public:
+  constexpr explicit term_accumulator(std::size_t expected) : order_(expected) {
+    std::size_t size = 16;
+    while (size < 2 * expected) size *= 2;
+    shift_ = 64 - std::countr_zero(size);
+    mask_ = size - 1;
+    table_ = buffer<entry>(size);
   }
-  constexpr ~polynomial() = default;
-  constexpr polynomial(int c) {  // NOLINT: engine code writes T(0), T(2)
-    if (c != 0) terms.push_back(monomial{{}, 0, rational(c)});
+
+  constexpr void add(std::size_t blade, monomial key, long long coef) {
+    const auto tag = static_cast<std::uint32_t>(blade + 1);
+    entry* const t = table_.data();
+    auto h = static_cast<std::size_t>(((key ^ tag) * 0x9E3779B97F4A7C15ULL) >> shift_);
+    while (t[h].tag != 0 && (t[h].key != key || t[h].tag != tag)) h = (h + 1) & mask_;
+    if (t[h].tag == 0) {
+      t[h] = {key, coef, tag};
+      order_.data()[used_++] = static_cast<std::uint32_t>(h);
+    } else {
+      t[h].coef += coef;
+    }
   }
-  static constexpr polynomial variable(std::uint16_t v) {
-    polynomial p;
-    monomial m;
-    m.vars[0] = v;
-    m.degree = 1;
-    m.coef = rational(1);
-    m.pack();
-    p.terms.push_back(m);
+
+  constexpr poly_set finish(std::size_t blades) const {
+    poly_set p = empty_poly_set(blades);
+    const entry* const t = table_.data();
+    const std::uint32_t* const order = order_.data();
+    std::uint32_t* const begin = p.begin.data();
+    for (std::size_t i = 0; i < used_; ++i)
+      if (t[order[i]].coef != 0) ++begin[t[order[i]].tag];
+    for (std::size_t b = 0; b < blades; ++b) begin[b + 1] += begin[b];
+    p.terms = buffer<poly_term>(begin[blades]);
+    poly_term* const terms = p.terms.data();
+    buffer<std::uint32_t> next(blades);
+    std::uint32_t* const at = next.data();
+    for (std::size_t b = 0; b < blades; ++b) at[b] = begin[b];
+    for (std::size_t i = 0; i < used_; ++i)
+      if (const entry& e = t[order[i]]; e.coef != 0) terms[at[e.tag - 1]++] = {e.key, e.coef};
     return p;
   }
 
-  // Sorts, combines like terms, drops zero coefficients (in place).
-  constexpr void normalize() {
-    std::sort(terms.begin(), terms.end(), [](const monomial& a, const monomial& b) { return a.vars_less(b); });
-    std::size_t n = 0;
-    for (std::size_t i = 0; i < terms.size(); ++i) {
-      if (n > 0 && terms[n - 1].same_vars(terms[i]))
-        terms[n - 1].coef = terms[n - 1].coef + terms[i].coef;
-      else
-        terms[n++] = terms[i];
-      if (terms[n - 1].coef.num == 0) --n;
-    }
-    terms.resize(n);
-  }
-
-  constexpr bool is_zero() const { return terms.empty(); }
-
-  friend constexpr polynomial operator+(const polynomial& a, const polynomial& b) {
-    polynomial r;
-    r.terms = a.terms;
-    r.terms.insert(r.terms.end(), b.terms.begin(), b.terms.end());
-    r.normalize();
-    return r;
-  }
-  friend constexpr polynomial operator-(const polynomial& a) {
-    polynomial r = a;
-    for (auto& m : r.terms) m.coef = -m.coef;
-    return r;
-  }
-  friend constexpr polynomial operator-(const polynomial& a, const polynomial& b) { return a + (-b); }
-  // Appends coef * a * b without combining terms; call normalize() once when done.
-  constexpr void add_product(int coef, const polynomial& a, const polynomial& b) {
-    terms.reserve(terms.size() + a.terms.size() * b.terms.size());
-    for (const auto& x : a.terms)
-      for (const auto& y : b.terms) {
-        if (x.degree + y.degree > max_degree) fused_expression_degree_too_high();
-        monomial m;
-        m.degree = static_cast<std::uint8_t>(x.degree + y.degree);
-        std::size_t i = 0, j = 0, k = 0;
-        while (i < x.degree || j < y.degree)
-          m.vars[k++] = (j >= y.degree || (i < x.degree && x.vars[i] <= y.vars[j])) ? x.vars[i++] : y.vars[j++];
-        m.coef = rational::whole(coef) * x.coef * y.coef;
-        m.pack();
-        terms.push_back(m);
-      }
-  }
-  constexpr void add_scaled(int coef, const polynomial& a) {
-    for (auto m : a.terms) {
-      m.coef = rational(coef) * m.coef;
-      terms.push_back(m);
-    }
-  }
-
-  friend constexpr polynomial operator*(const polynomial& a, const polynomial& b) {
-    polynomial r;
-    r.add_product(1, a, b);
-    r.normalize();
-    return r;
-  }
-  // Division by a constant only (scaling by 1/2 and the like).
-  friend constexpr polynomial operator/(const polynomial& a, const polynomial& b) {
-    if (b.terms.size() != 1 || b.terms[0].degree != 0) fused_expression_degree_too_high();
-    polynomial r = a;
-    for (auto& m : r.terms) m.coef = m.coef * rational(b.terms[0].coef.den, b.terms[0].coef.num);
-    return r;
-  }
-  friend constexpr bool operator==(const polynomial& a, const polynomial& b) { return (a - b).is_zero(); }
+ private:
+  struct entry {
+    monomial key = 0;
+    long long coef = 0;
+    std::uint32_t tag = 0;  // blade + 1; 0: empty
+  };
+  buffer<entry> table_;
+  buffer<std::uint32_t> order_;  // the occupied entries, in order of arrival
+  std::size_t used_ = 0, mask_ = 15;
+  int shift_ = 60;
 };
+
+// Sorts each blade's terms by monomial, a canonical order for the emitted kernel (a bottom-up
+// merge sort on raw pointers: std::sort costs several times the constexpr steps).
+constexpr void sort_terms(poly_set& p) {
+  buffer<poly_term> scratch(p.terms.size());
+  poly_term* const home = p.terms.data();
+  const std::uint32_t* const begin = p.begin.data();
+  for (std::size_t b = 0; b < p.blades(); ++b) {
+    const std::size_t lo = begin[b], hi = begin[b + 1];
+    poly_term* src = home;
+    poly_term* dst = scratch.data();
+    for (std::size_t width = 1; width < hi - lo; width *= 2) {
+      for (std::size_t left = lo; left < hi; left += 2 * width) {
+        const std::size_t mid = left + width < hi ? left + width : hi;
+        const std::size_t right = mid + width < hi ? mid + width : hi;
+        std::size_t i = left, j = mid, k = left;
+        while (i < mid && j < right) dst[k++] = src[j].key < src[i].key ? src[j++] : src[i++];
+        while (i < mid) dst[k++] = src[i++];
+        while (j < right) dst[k++] = src[j++];
+      }
+      poly_term* const swap = src;
+      src = dst;
+      dst = swap;
+    }
+    if (src != home)
+      for (std::size_t i = lo; i < hi; ++i) home[i] = src[i];
+  }
+}
 
 }  // namespace rga::detail
