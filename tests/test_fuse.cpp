@@ -2,17 +2,13 @@
 // cancellation-aware kernel. Checked against independent references:
 //   - the eager product chain evaluated separately, operation by operation (random inputs with a
 //     fixed seed; a tolerance for double, exact for integers);
-//   - rga::sandwich (expr/sandwich.hpp), the hand-specialized fused sandwich: same result types,
-//     same values, same operation counts;
+//   - rga::sandwich (expr/sandwich.hpp), which is fuse of X ⟇ u ⟇ ~X through its own body type
+//     (sandwich_operator keeps the kernel's first stage): same result types, same values, same
+//     operation counts as a user's fuse of the same lambda;
 //   - exact operation counts on the counting scalar of tests/support/counting.hpp;
 //   - static_asserts on integer inputs (the kernel runs in constant evaluation).
 //
-// Kernel size: clang 14 stops a constant evaluation after 1,048,576 steps (a fused plan is traced
-// and built in such an evaluation) and rejects kernels of more than 256 nodes (fold nesting), so
-// the kernels here are moderate ones. The largest that builds on both compilers is the
-// five-product ((a ^ b) & g) * ((a ^ b) & h) below (229 multiplies). Q * R * p * ~R * ~Q (two
-// motors and a point) and (((a ^ b) & g) ^ (c ^ d)) * g exceed even g++'s default
-// -fconstexpr-ops-limit (see docs/expressions.md).
+// Larger kernels (degree 6 to 8, more than 256 nodes) are in tests/test_fuse_large.cpp.
 #include <catch2/catch.hpp>
 
 #include <rga/planar.hpp>
@@ -58,7 +54,7 @@ constexpr auto products_kernel = rga::fuse([](auto a, auto b) {
   return rga::dot(a, b) + rga::antidot(a, b) + rga::geometric_product(a, b) + rga::geometric_antiproduct(a, b) +
          rga::wedge(a, b) + rga::antiwedge(a, b);
 });
-// Five products (the largest kernel of this file).
+// Five products.
 constexpr auto five_products_kernel =
     rga::fuse([](auto a, auto b, auto g, auto h) { return ((a ^ b) & g) * ((a ^ b) & h); });
 constexpr auto compose_kernel = rga::fuse([](auto Q, auto R) { return Q * R; });
@@ -253,6 +249,17 @@ TEST_CASE("fuse's sandwich and rga::sandwich: same shapes, values and operation 
   static_assert(std::is_same_v<decltype(sandwich_kernel(q, m)), rga::motor<double>>);
   static_assert(std::is_same_v<decltype(sandwich_kernel(f, p)), decltype(rga::sandwich(f, p))>);
   static_assert(std::is_same_v<decltype(sandwich_kernel(f, p)), rga::point<double>>);
+  constexpr auto body = [](auto X, auto u) { return X * u * ~X; };
+  static_assert(rga::sandwich_shape<rga::motor<double>, rga::line<double>> ==
+                rga::fused_shape<decltype(body), rga::motor<double>, rga::line<double>>);
+  static_assert(rga::sandwich_shape<rga::flector<double>, rga::multivector<double>> ==
+                rga::fused_shape<decltype(body), rga::flector<double>, rga::multivector<double>>);
+  // The operator's first stage: one cell per non-zero entry of the linear map u -> X ⟇ u ⟇ X̰
+  // (for a point: x, y, z from x, y, z, w each, and w from w alone).
+  using point_map = rga::sandwich_operator<rga::rigid3, double, rga::shape_of<rga::motor<double>>,
+                                           rga::shape_of<rga::point<double>>>;
+  static_assert(point_map::plan::n.cells == 13 && point_map::result_shape == rga::shape_of<rga::point<double>>);
+  static_assert(point_map::plan::data.out_begin[3] == 12 && point_map::plan::data.cells[12].in == 3);
 
   CHECK(same_dense(sandwich_kernel(q, p), rga::sandwich(q, p), tol));
   CHECK(same_dense(sandwich_kernel(q, l), rga::sandwich(q, l), tol));
@@ -268,7 +275,7 @@ TEST_CASE("fuse's sandwich and rga::sandwich: same shapes, values and operation 
   const auto cp = counted_copy(p);
   const auto cl = counted_copy(l);
   const auto cg = counted_copy(g);
-  // Both builds of the sandwich (the general tracer and the specialized plan) give these counts.
+  // A user's fuse of X * u * ~X and rga::sandwich are the same plan: the same counts.
   CHECK(count_of([&] { return sandwich_kernel(cq, cp); }) == op_counts{35, 60, 0, 0});
   CHECK(count_of([&] { return rga::sandwich(cq, cp); }) == op_counts{35, 60, 0, 0});
   CHECK(count_of([&] { return sandwich_kernel(cq, cl); }) == op_counts{53, 138, 0, 0});
