@@ -147,12 +147,22 @@ inline constexpr std::size_t blade_count = std::size_t{1} << A::dim;
 template <algebra_descriptor A>
 inline constexpr shape_t full_shape = blade_count<A> == 64 ? ~shape_t{0} : (shape_t{1} << blade_count<A>) - 1;
 
-// The basis index of the blade with the given name, or -1.
+// The basis index of the blade with the given name, or -1. The name is parsed into its set of
+// vectors and looked up by mask (one comparison of names, not one per basis blade: named types
+// look up every member this way at compile time).
 template <algebra_descriptor A>
 constexpr int blade_index(std::string_view name) {
-  for (std::size_t i = 0; i < blade_count<A>; ++i)
-    if (A::basis.blades[i].view() == name) return static_cast<int>(i);
-  return -1;
+  std::uint32_t mask = 0;
+  if (name != "1") {
+    if (name.size() < 2 || name[0] != 'e') return -1;
+    for (std::size_t i = 1; i < name.size(); ++i) {
+      const int v = name[i] - '1';
+      if (v < 0 || v >= static_cast<int>(A::dim) || (mask >> v) & 1u) return -1;
+      mask |= 1u << v;
+    }
+  }
+  const std::size_t i = A::basis.index_of_mask[mask];
+  return A::basis.blades[i].view() == name ? static_cast<int>(i) : -1;
 }
 
 template <algebra_descriptor A>

@@ -18,15 +18,6 @@
 #include <string_view>
 #include <type_traits>
 
-#include <boost/preprocessor/cat.hpp>
-#include <boost/preprocessor/punctuation/comma_if.hpp>
-#include <boost/preprocessor/seq/for_each.hpp>
-#include <boost/preprocessor/seq/for_each_i.hpp>
-#include <boost/preprocessor/seq/size.hpp>
-#include <boost/preprocessor/stringize.hpp>
-#include <boost/preprocessor/tuple/elem.hpp>
-#include <boost/preprocessor/variadic/to_seq.hpp>
-
 #include "../core/multivector.hpp"
 
 namespace rga {
@@ -56,41 +47,52 @@ struct named_layout {
   using Alg = typename D::algebra_type;
   static constexpr std::size_t n = D::names.size();
 
-  static constexpr std::array<int, n> blade_of_member = [] {
-    std::array<int, n> r{};
-    for (std::size_t k = 0; k < n; ++k) r[k] = blade_index<Alg>(D::blades[k]);
-    return r;
-  }();
-
-  template <std::size_t K>
-  static constexpr bool check_member() {
-    if constexpr (blade_of_member[K] < 0) {
-      using report = decltype(spell<unknown_blade_name_in_named_type>([] { return D::blades[K]; }));
-      static_assert(report::value,
-                    "rga: a named type declares a blade name that its algebra does not have");
+  // Everything from one pass over the members: the blade of each member (-1 for a name the
+  // algebra lacks), the first such member, the shape, and the member of each storage slot.
+  struct layout {
+    std::array<int, n> blade_of_member{};
+    int first_unknown = -1;
+    shape_t shape = 0;
+    std::array<std::size_t, n> member_of_slot{};
+  };
+  static constexpr layout data = [] {
+    layout l{};
+    for (std::size_t k = 0; k < n; ++k) {
+      l.blade_of_member[k] = blade_index<Alg>(D::blades[k]);
+      if (l.blade_of_member[k] < 0) {
+        if (l.first_unknown < 0) l.first_unknown = static_cast<int>(k);
+      } else {
+        l.shape |= shape_t{1} << l.blade_of_member[k];
+      }
     }
-    return blade_of_member[K] >= 0;
-  }
-  static constexpr bool names_valid = [] {
-    return [&]<std::size_t... K>(std::index_sequence<K...>) { return (check_member<K>() && ...); }(
-        std::make_index_sequence<n>{});
-  }();
-
-  static constexpr shape_t shape = [] {
-    shape_t s = 0;
+    // Storage slot (basis order) -> member (declaration order).
     for (std::size_t k = 0; k < n; ++k)
-      if (blade_of_member[k] >= 0) s |= shape_t{1} << blade_of_member[k];
-    return s;
+      if (l.blade_of_member[k] >= 0)
+        l.member_of_slot[slot_of(l.shape, static_cast<std::size_t>(l.blade_of_member[k]))] = k;
+    return l;
   }();
+  static constexpr std::array<int, n> blade_of_member = data.blade_of_member;
+
+  // The diagnostic machinery is instantiated only for a type that declares an unknown blade.
+  template <std::size_t K>
+  static constexpr bool report_unknown_blade() {
+    using report = decltype(spell<unknown_blade_name_in_named_type>([] { return D::blades[K]; }));
+    static_assert(report::value, "rga: a named type declares a blade name that its algebra does not have");
+    return false;
+  }
+  static constexpr bool check_names() {
+    if constexpr (data.first_unknown >= 0)
+      return report_unknown_blade<static_cast<std::size_t>(data.first_unknown)>();
+    else
+      return true;
+  }
+  static constexpr bool names_valid = check_names();
+
+  static constexpr shape_t shape = data.shape;
   static_assert(!names_valid || shape_size(shape) == n, "rga: a named type declares the same blade twice");
 
   // Storage slot (basis order) -> member (declaration order).
-  static constexpr std::array<std::size_t, n> member_of_slot = [] {
-    std::array<std::size_t, n> r{};
-    for (std::size_t k = 0; k < n; ++k)
-      if (blade_of_member[k] >= 0) r[slot_of(shape, static_cast<std::size_t>(blade_of_member[k]))] = k;
-    return r;
-  }();
+  static constexpr std::array<std::size_t, n> member_of_slot = data.member_of_slot;
 };
 
 // Copies v into a named (or any) target, checking that no blade of v is lost. An expression is
@@ -145,33 +147,114 @@ constexpr Target value_cast(const V& v) {
 
 }  // namespace rga
 
-#define RGA_DETAIL_MEMBER(r, T, elem) T BOOST_PP_TUPLE_ELEM(2, 0, elem){};
-#define RGA_DETAIL_NAME(r, data, i, elem) BOOST_PP_COMMA_IF(i) BOOST_PP_STRINGIZE(BOOST_PP_TUPLE_ELEM(2, 0, elem))
-#define RGA_DETAIL_BLADE(r, data, i, elem) BOOST_PP_COMMA_IF(i) BOOST_PP_STRINGIZE(BOOST_PP_TUPLE_ELEM(2, 1, elem))
-#define RGA_DETAIL_POINTER(r, Self, i, elem) BOOST_PP_COMMA_IF(i) & Self::BOOST_PP_TUPLE_ELEM(2, 0, elem)
-#define RGA_DETAIL_PARAM(r, T, i, elem) BOOST_PP_COMMA_IF(i) T BOOST_PP_CAT(BOOST_PP_TUPLE_ELEM(2, 0, elem), _arg)
-#define RGA_DETAIL_INIT(r, data, i, elem) \
-  BOOST_PP_COMMA_IF(i) BOOST_PP_TUPLE_ELEM(2, 0, elem)(BOOST_PP_CAT(BOOST_PP_TUPLE_ELEM(2, 0, elem), _arg))
+// The macros below apply a macro to each (member, blade) pair with a fixed-arity chain (up to 64
+// members: every blade of a 6-dimensional algebra), not with Boost.Preprocessor's generic
+// sequence loops: the named types of rga.hpp were a third of its preprocessing time with those.
+#define RGA_DETAIL_CAT_(a, b) a##b
+#define RGA_DETAIL_CAT(a, b) RGA_DETAIL_CAT_(a, b)
+#define RGA_DETAIL_STR_(x) #x
+#define RGA_DETAIL_STR(x) RGA_DETAIL_STR_(x)
+#define RGA_DETAIL_FIRST(a, b) a
+#define RGA_DETAIL_SECOND(a, b) b
+#define RGA_DETAIL_COMMA() ,
+#define RGA_DETAIL_NOTHING()
 
-#define RGA_DETAIL_DESCRIPTION(Self, Alg, T, seq)                                                             \
+#define RGA_DETAIL_COUNT(...) RGA_DETAIL_COUNT_(__VA_ARGS__, 64, 63, 62, 61, 60, 59, 58, 57, 56, 55, 54, 53, 52, 51, 50, 49, 48, 47, 46, 45, 44, 43, 42, 41, 40, 39, 38, 37, 36, 35, 34, 33, 32, 31, 30, 29, 28, 27, 26, 25, 24, 23, 22, 21, 20, 19, 18, 17, 16, 15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0)
+#define RGA_DETAIL_COUNT_(_1, _2, _3, _4, _5, _6, _7, _8, _9, _10, _11, _12, _13, _14, _15, _16, _17, _18, _19, _20, _21, _22, _23, _24, _25, _26, _27, _28, _29, _30, _31, _32, _33, _34, _35, _36, _37, _38, _39, _40, _41, _42, _43, _44, _45, _46, _47, _48, _49, _50, _51, _52, _53, _54, _55, _56, _57, _58, _59, _60, _61, _62, _63, _64, n, ...) n
+// RGA_DETAIL_FOR_EACH(M, d, sep, e1, ..., en): M(d, e1) sep() M(d, e2) sep() ... M(d, en)
+#define RGA_DETAIL_FOR_EACH(M, d, sep, ...) \
+  RGA_DETAIL_CAT(RGA_DETAIL_FOR_EACH_, RGA_DETAIL_COUNT(__VA_ARGS__))(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_1(M, d, sep, e) M(d, e)
+#define RGA_DETAIL_FOR_EACH_2(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_1(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_3(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_2(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_4(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_3(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_5(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_4(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_6(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_5(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_7(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_6(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_8(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_7(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_9(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_8(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_10(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_9(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_11(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_10(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_12(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_11(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_13(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_12(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_14(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_13(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_15(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_14(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_16(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_15(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_17(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_16(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_18(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_17(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_19(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_18(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_20(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_19(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_21(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_20(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_22(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_21(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_23(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_22(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_24(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_23(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_25(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_24(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_26(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_25(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_27(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_26(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_28(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_27(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_29(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_28(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_30(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_29(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_31(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_30(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_32(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_31(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_33(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_32(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_34(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_33(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_35(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_34(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_36(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_35(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_37(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_36(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_38(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_37(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_39(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_38(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_40(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_39(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_41(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_40(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_42(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_41(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_43(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_42(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_44(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_43(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_45(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_44(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_46(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_45(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_47(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_46(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_48(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_47(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_49(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_48(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_50(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_49(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_51(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_50(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_52(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_51(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_53(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_52(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_54(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_53(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_55(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_54(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_56(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_55(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_57(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_56(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_58(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_57(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_59(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_58(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_60(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_59(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_61(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_60(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_62(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_61(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_63(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_62(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_64(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_63(M, d, sep, __VA_ARGS__)
+
+#define RGA_DETAIL_MEMBER(T, elem) T RGA_DETAIL_FIRST elem{};
+#define RGA_DETAIL_NAME(data, elem) RGA_DETAIL_STR(RGA_DETAIL_FIRST elem)
+#define RGA_DETAIL_BLADE(data, elem) RGA_DETAIL_STR(RGA_DETAIL_SECOND elem)
+#define RGA_DETAIL_POINTER(Self, elem) &Self::RGA_DETAIL_FIRST elem
+#define RGA_DETAIL_PARAM(T, elem) T RGA_DETAIL_CAT(RGA_DETAIL_FIRST elem, _arg)
+#define RGA_DETAIL_INIT(data, elem) RGA_DETAIL_FIRST elem(RGA_DETAIL_CAT(RGA_DETAIL_FIRST elem, _arg))
+
+#define RGA_DETAIL_DESCRIPTION(Self, Alg, T, ...)                                                             \
   using algebra_type = Alg;                                                                                   \
   using scalar_type = T;                                                                                      \
-  static constexpr std::array<std::string_view, BOOST_PP_SEQ_SIZE(seq)> names{                               \
-      BOOST_PP_SEQ_FOR_EACH_I(RGA_DETAIL_NAME, ~, seq)};                                                      \
-  static constexpr std::array<std::string_view, BOOST_PP_SEQ_SIZE(seq)> blades{                              \
-      BOOST_PP_SEQ_FOR_EACH_I(RGA_DETAIL_BLADE, ~, seq)};                                                     \
-  static constexpr std::array<scalar_type Self::*, BOOST_PP_SEQ_SIZE(seq)> members() {                        \
-    return {BOOST_PP_SEQ_FOR_EACH_I(RGA_DETAIL_POINTER, Self, seq)};                                          \
+  static constexpr std::array<std::string_view, RGA_DETAIL_COUNT(__VA_ARGS__)> names{                         \
+      RGA_DETAIL_FOR_EACH(RGA_DETAIL_NAME, ~, RGA_DETAIL_COMMA, __VA_ARGS__)};                                \
+  static constexpr std::array<std::string_view, RGA_DETAIL_COUNT(__VA_ARGS__)> blades{                        \
+      RGA_DETAIL_FOR_EACH(RGA_DETAIL_BLADE, ~, RGA_DETAIL_COMMA, __VA_ARGS__)};                               \
+  static constexpr std::array<scalar_type Self::*, RGA_DETAIL_COUNT(__VA_ARGS__)> members() {                  \
+    return {RGA_DETAIL_FOR_EACH(RGA_DETAIL_POINTER, Self, RGA_DETAIL_COMMA, __VA_ARGS__)};                    \
   }
 
-#define RGA_DETAIL_COMPONENTS(Self, Alg, T, seq)                                                             \
-  BOOST_PP_SEQ_FOR_EACH(RGA_DETAIL_MEMBER, T, seq)                                                            \
+#define RGA_DETAIL_COMPONENTS(Self, Alg, T, ...)                                                             \
+  RGA_DETAIL_FOR_EACH(RGA_DETAIL_MEMBER, T, RGA_DETAIL_NOTHING, __VA_ARGS__)                                  \
   struct rga_description {                                                                                    \
-    RGA_DETAIL_DESCRIPTION(Self, Alg, T, seq)                                                                 \
+    RGA_DETAIL_DESCRIPTION(Self, Alg, T, __VA_ARGS__)                                                         \
   };                                                                                                          \
   constexpr Self() = default;                                                                                 \
-  constexpr Self(BOOST_PP_SEQ_FOR_EACH_I(RGA_DETAIL_PARAM, T, seq))                                           \
-      : BOOST_PP_SEQ_FOR_EACH_I(RGA_DETAIL_INIT, ~, seq) {}                                                   \
+  constexpr Self(RGA_DETAIL_FOR_EACH(RGA_DETAIL_PARAM, T, RGA_DETAIL_COMMA, __VA_ARGS__))                     \
+      : RGA_DETAIL_FOR_EACH(RGA_DETAIL_INIT, ~, RGA_DETAIL_COMMA, __VA_ARGS__) {}                             \
   template <::rga::operand RgaValue>                                                                          \
     requires(!std::is_same_v<std::remove_cvref_t<RgaValue>, Self>)                                            \
   constexpr Self(const RgaValue& rga_value) {                                                                 \
@@ -181,15 +264,14 @@ constexpr Target value_cast(const V& v) {
 // Inside a struct body: declares the members (zero-initialized), their blades, a constructor
 // from the components in declaration order and an implicit conversion from any value whose
 // blades the type holds.
-#define RGA_COMPONENTS(Self, Alg, T, ...) RGA_DETAIL_COMPONENTS(Self, Alg, T, BOOST_PP_VARIADIC_TO_SEQ(__VA_ARGS__))
+#define RGA_COMPONENTS(Self, Alg, T, ...) RGA_DETAIL_COMPONENTS(Self, Alg, T, __VA_ARGS__)
 
 // At global namespace scope: describes an existing struct's members as blades, without changing it.
 #define RGA_ADAPT(Type, Alg, first, ...)                                                                      \
   template <>                                                                                                 \
   struct rga::named_description<Type> {                                                                       \
-    RGA_DETAIL_DESCRIPTION(Type, Alg,                                                                         \
-                           std::remove_cvref_t<decltype(std::declval<Type&>().BOOST_PP_TUPLE_ELEM(2, 0, first))>, \
-                           BOOST_PP_VARIADIC_TO_SEQ(first, __VA_ARGS__))                                      \
+    RGA_DETAIL_DESCRIPTION(Type, Alg, std::remove_cvref_t<decltype(std::declval<Type&>().RGA_DETAIL_FIRST first)>, \
+                           first __VA_OPT__(, ) __VA_ARGS__)                                                  \
   };
 
 // Makes every computed value of Template's shape a Template<T> (one named type per shape).
