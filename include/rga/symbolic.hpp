@@ -45,8 +45,16 @@ namespace rga {
 
 namespace detail {
 
+// The implementation is made of class templates (with one default argument, used through the
+// aliases exact_rational, symbolic_monomial_order and symbolic), so that a translation unit that
+// includes this header (rga.hpp does) but computes nothing symbolic instantiates none of the
+// std::map, std::string and std::vector code behind them: only what is used is instantiated.
+
 // A reduced fraction num/den with den > 0; every operation checks for overflow.
-struct exact_rational {
+template <class = void>
+struct basic_exact_rational {
+  using exact_rational = basic_exact_rational;
+
   long long num = 0;
   long long den = 1;
 
@@ -100,6 +108,7 @@ struct exact_rational {
 
   std::string str() const { return den == 1 ? std::to_string(num) : std::to_string(num) + "/" + std::to_string(den); }
 };
+using exact_rational = basic_exact_rational<>;
 
 // A monomial: its variables sorted by name, a variable repeated once per power.
 using symbolic_monomial = std::vector<std::string>;
@@ -111,12 +120,14 @@ concept symbolic_integer =
     !std::is_same_v<I, char8_t> && !std::is_same_v<I, char16_t> && !std::is_same_v<I, char32_t>;
 
 // Higher total degree first, then lexicographic.
-struct symbolic_monomial_order {
+template <class = void>
+struct basic_symbolic_monomial_order {
   bool operator()(const symbolic_monomial& a, const symbolic_monomial& b) const {
     if (a.size() != b.size()) return a.size() > b.size();
     return a < b;
   }
 };
+using symbolic_monomial_order = basic_symbolic_monomial_order<>;
 
 }  // namespace detail
 
@@ -125,24 +136,27 @@ struct symbolic_monomial_order {
 // recurses without end). It is used as rga::symbolic.
 namespace sym {
 
-class symbolic {
+template <class = void>
+class basic_symbolic {
+  using symbolic = basic_symbolic;
+
  public:
   using rational = detail::exact_rational;
   using monomial = detail::symbolic_monomial;
   using term_map = std::map<monomial, rational, detail::symbolic_monomial_order>;
 
   // Zero.
-  symbolic() = default;
+  basic_symbolic() = default;
 
   // The constant n (implicit: the engine writes T(0), T(2), and `s == 0` reads naturally).
   template <detail::symbolic_integer I>
-  symbolic(I n) {  // NOLINT(google-explicit-constructor)
+  basic_symbolic(I n) {  // NOLINT(google-explicit-constructor)
     if (!std::in_range<long long>(n)) throw std::overflow_error("rga::symbolic: integer constant out of range");
     if (n != 0) terms_.emplace(monomial{}, rational{static_cast<long long>(n), 1});
   }
 
   // The variable of that name.
-  explicit symbolic(std::string_view name) { terms_.emplace(monomial{std::string(name)}, rational{1, 1}); }
+  explicit basic_symbolic(std::string_view name) { terms_.emplace(monomial{std::string(name)}, rational{1, 1}); }
 
   static symbolic variable(std::string_view name) { return symbolic(name); }
   // The constant num/den.
@@ -262,6 +276,8 @@ class symbolic {
   term_map terms_;
 };
 
+using symbolic = basic_symbolic<>;
+
 }  // namespace sym
 
 using sym::symbolic;
@@ -299,7 +315,12 @@ Named<symbolic> symbolic_value(std::string_view prefix) {
 }
 
 // The polynomial, as printed.
-inline std::string formula(const symbolic& s) { return s.str(); }
+// (A template with a non-deduced parameter: it converts its argument as a plain function would,
+// and is instantiated only when called.)
+template <class S = symbolic>
+std::string formula(const std::type_identity_t<S>& s) {
+  return s.str();
+}
 
 // One "(polynomial) blade" per non-zero component, in basis order, joined by " + "; the scalar
 // component is "(polynomial)" alone; "0" when every component is zero. A lazy expression (expr/)
