@@ -39,43 +39,46 @@ struct plan_data {
 // calls), builtins for the bit scans, two passes over the operand blade pairs (count, place).
 template <std::size_t Cap, std::size_t NB>
 constexpr plan_data<Cap> compute_plan(const table_entry* table, shape_t sa, shape_t sb, bool binary, shape_t keep) {
+  struct found {  // no default member initializers: the array is not zero-filled first
+    std::uint8_t i, j, index;
+    int coef;
+  };
+  found all[Cap == 0 ? 1 : Cap];
   plan_data<Cap> p{};
   std::uint16_t positives[NB] = {}, totals[NB] = {};
-  for (shape_t x = sa; x != 0; x &= x - 1) {
-    const std::size_t a = static_cast<std::size_t>(__builtin_ctzll(x));
-    for (shape_t y = binary ? sb : 1; y != 0; y &= y - 1) {
-      const table_entry e = binary ? table[a * NB + static_cast<std::size_t>(__builtin_ctzll(y))] : table[a];
+  std::size_t n = 0;
+  std::uint8_t i = 0;
+  for (shape_t x = sa; x != 0; x &= x - 1, ++i) {
+    const table_entry* const row = table + static_cast<std::size_t>(__builtin_ctzll(x)) * (binary ? NB : 1);
+    std::uint8_t j = 0;
+    for (shape_t y = binary ? sb : 1; y != 0; y &= y - 1, ++j) {
+      const table_entry e = row[binary ? __builtin_ctzll(y) : 0];
       if (e.coef == 0 || !((keep >> e.index) & 1u)) continue;
-      p.shape |= shape_t{1} << e.index;
-      p.needed_a |= shape_t{1} << a;
+      all[n++] = {i, j, e.index, e.coef};
+      p.needed_a |= x & (~x + 1);
       if (binary) p.needed_b |= y & (~y + 1);
       ++totals[e.index];
       if (e.coef > 0) ++positives[e.index];
-      ++p.count;
     }
   }
+  p.count = n;
   std::uint16_t next_positive[NB] = {}, next_negative[NB] = {};
   std::uint8_t slot[NB] = {};
   std::uint16_t at = 0, s = 0;
   for (std::size_t b = 0; b < NB; ++b) {
+    if (totals[b] == 0) continue;
+    p.shape |= shape_t{1} << b;
     next_positive[b] = at;
     next_negative[b] = static_cast<std::uint16_t>(at + positives[b]);
     at = static_cast<std::uint16_t>(at + totals[b]);
-    slot[b] = static_cast<std::uint8_t>(s);
-    if (totals[b] != 0) ++s;
+    slot[b] = static_cast<std::uint8_t>(s++);
   }
-  std::uint8_t i = 0;
-  for (shape_t x = sa; x != 0; x &= x - 1, ++i) {
-    const std::size_t a = static_cast<std::size_t>(__builtin_ctzll(x));
-    std::uint8_t j = 0;
-    for (shape_t y = binary ? sb : 1; y != 0; y &= y - 1, ++j) {
-      const table_entry e = binary ? table[a * NB + static_cast<std::size_t>(__builtin_ctzll(y))] : table[a];
-      if (e.coef == 0 || !((keep >> e.index) & 1u)) continue;
-      const std::uint16_t k = e.coef > 0 ? next_positive[e.index]++ : next_negative[e.index]++;
-      p.terms[k] = {i, j, slot[e.index], false, e.coef};
-    }
+  for (std::size_t k = 0; k < n; ++k) {
+    const found f = all[k];
+    const std::uint16_t t = f.coef > 0 ? next_positive[f.index]++ : next_negative[f.index]++;
+    p.terms[t] = {f.i, f.j, slot[f.index], false, f.coef};
   }
-  for (std::size_t k = 0; k < p.count; ++k) p.terms[k].first = k == 0 || p.terms[k - 1].slot != p.terms[k].slot;
+  for (std::size_t k = 0; k < n; ++k) p.terms[k].first = k == 0 || p.terms[k - 1].slot != p.terms[k].slot;
   return p;
 }
 
