@@ -1,15 +1,13 @@
-// Compile-time probe (bench/compile_time): the eager forms of the expressions in fused.cpp.
+// Compile-time probe (bench/compile_time): the eager forms of fused.cpp's sandwiches, X ⟇ u then
+// (X ⟇ u) ⟇ ~X, one product at a time (the results are flectors and motors).
 #include <rga/rga.hpp>
 
-auto eager_sandwich(const rga::motor<double>& m, const rga::point<double>& p) {
-  return rga::geometric_antiproduct(rga::geometric_antiproduct(m, p), rga::antireverse(m));
+template <class U>
+auto eager_sandwich(const rga::motor<double>& m, const U& u) {
+  return rga::geometric_antiproduct(rga::geometric_antiproduct(m, u), rga::antireverse(m));
 }
-auto eager_five(const rga::point<double>& a, const rga::point<double>& b, const rga::point<double>& c,
-                const rga::point<double>& d, const rga::plane<double>& g) {
-  using namespace rga;
-  (void)d;
-  return wedge(antiwedge(wedge(a, b), g), c);
-}
-double use(const rga::motor<double>& m, const rga::point<double>& p, const rga::plane<double>& g) {
-  return rga::to_dense(eager_sandwich(m, p))[1] + rga::to_dense(eager_five(p, p, p, p, g))[5];
+double use(const rga::motor<double>& m, const rga::point<double>& p, const rga::line<double>& l,
+           const rga::plane<double>& g) {
+  return rga::to_dense(eager_sandwich(m, p))[1] + rga::to_dense(eager_sandwich(m, l))[5] +
+         rga::to_dense(eager_sandwich(m, g))[14];
 }
