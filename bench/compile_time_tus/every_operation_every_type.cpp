@@ -22,16 +22,24 @@ namespace {
 using namespace rga;
 using T = double;
 
+// Each result is consumed by summing the coefficients its shape stores (get_slot), so that the
+// harness adds one addition per computed coefficient and no more; summing to_dense(x) (16
+// coefficients, zeros included, for every result) made the harness cost more code than most of
+// the operations it consumed. to_dense itself is used once per named type below. Each function
+// sums into a local sink and returns the sum (a sink passed by reference would be memory that
+// may alias the operands: every addition would be a store the optimizer must order loads around).
 struct sink {
   double s = 0;
   template <class X>
   void operator()(const X& x) {
-    for (double c : to_dense(x)) s += c;
+    [&]<std::size_t... K>(std::index_sequence<K...>) { ((s += get_slot<K>(x)), ...); }(
+        std::make_index_sequence<shape_size(shape_of<X>)>{});
   }
 };
 
 template <class A, class B>
-void binary_ops(sink& add, const A& a, const B& b) {
+double binary_ops(const A& a, const B& b) {
+  sink add;
   add(wedge(a, b));
   add(antiwedge(a, b));
   add(geometric_product(a, b));
@@ -42,20 +50,24 @@ void binary_ops(sink& add, const A& a, const B& b) {
   add(weight_contraction(a, b));
   add(bulk_expansion(a, b));
   add(weight_expansion(a, b));
+  return add.s;
 }
 
 template <class A, class B>
-void flat_pair_ops(sink& add, const A& a, const B& b) {
+double flat_pair_ops(const A& a, const B& b) {
+  sink add;
   add(project(a, b));
   add(antiproject(a, b));
   add(central_project(a, b));
   add(central_antiproject(a, b));
   add(distance(a, b));
   add(angle(a, b));
+  return add.s;
 }
 
 template <class A>
-void unary_ops(sink& add, const A& a) {
+double unary_ops(const A& a) {
+  sink add;
   add(right_complement(a));
   add(left_complement(a));
   add(reverse(a));
@@ -74,52 +86,52 @@ void unary_ops(sink& add, const A& a) {
   add.s += bulk_norm_squared(a) + weight_norm_squared(a);
   add.s += (a == a) ? 1.0 : 0.0;
   add.s += static_cast<double>(blade_indices<A>()[0]);
+  for (double c : to_dense(a)) add.s += c;
   const multivector<T> dense = a;
   add(dense);
   const matrix4<T> m{{{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}}};
   add(exomorphism(m)(a));
   add(metric_exomorphism<rigid3, T>()(a));
   add(antimetric_exomorphism<rigid3, T>()(a));
+  return add.s;
 }
 
 template <class X, class U>
-void motion_ops(sink& add, const X& x, const U& u) {
+double motion_ops(const X& x, const U& u) {
+  sink add;
   add(sandwich(x, u));
   add(transform(x, u));
+  return add.s;
 }
 
 template <class... A>
-void all_pairs(sink& add, const A&... a) {
-  (unary_ops(add, a), ...);
-  auto row = [&](const auto& x) { (binary_ops(add, x, a), ...); };
-  (row(a), ...);
+double all_pairs(const A&... a) {
+  double s = (unary_ops(a) + ...);
+  auto row = [&](const auto& x) { return (binary_ops(x, a) + ...); };
+  return s + (row(a) + ...);
 }
 
 template <class... A>
-void flat_pairs(sink& add, const A&... a) {
-  auto row = [&](const auto& x) { (flat_pair_ops(add, x, a), ...); };
-  (row(a), ...);
+double flat_pairs(const A&... a) {
+  sink add;
+  auto row = [&](const auto& x) { return (flat_pair_ops(x, a) + ...); };
+  add.s = (row(a) + ...);
   (add(support(a)), ...);
   (add(antisupport(a)), ...);
+  return add.s;
 }
 }  // namespace
 
 double every_operation_every_type(const point<T>& p, const point<T>& q, const line<T>& l, const plane<T>& g,
                                   const motor<T>& m, const flector<T>& f, const magnitude<T>& s, T t) {
   sink add;
-  all_pairs(add, p, l, g, m, f, s);
-  flat_pairs(add, p, l, g);
+  add.s = all_pairs(p, l, g, m, f, s) + flat_pairs(p, l, g);
 
   // Isometries.
   auto moved = [&](const auto& x) {
-    motion_ops(add, x, p);
-    motion_ops(add, x, l);
-    motion_ops(add, x, g);
-    motion_ops(add, x, m);
-    motion_ops(add, x, f);
+    return motion_ops(x, p) + motion_ops(x, l) + motion_ops(x, g) + motion_ops(x, m) + motion_ops(x, f);
   };
-  moved(m);
-  moved(f);
+  add.s += moved(m) + moved(f);
   add(sandwich(g, p));
   add(sandwich(g, l));
   add(sandwich(g, g));

@@ -8,20 +8,21 @@
 namespace rga {
 
 namespace detail {
-template <std::size_t Blade, class T, bool Subtract, class A, class B>
-constexpr T sum_blade(const A& a, const B& b) {
-  constexpr shape_t SA = shape_of<A>, SB = shape_of<B>;
-  if constexpr (has_blade(SA, Blade) && has_blade(SB, Blade)) {
+// One coefficient of a sum or difference: InA / InB say which operands hold the blade (x, y point
+// to its coefficients there; a pointer of an operand that lacks the blade is not read).
+template <class T, bool Subtract, bool InA, bool InB, class X, class Y>
+constexpr T sum_blade(const X* x, const Y* y) {
+  if constexpr (InA && InB) {
     if constexpr (Subtract)
-      return T(get_slot<slot_of(SA, Blade)>(a) - get_slot<slot_of(SB, Blade)>(b));
+      return T(*x - *y);
     else
-      return T(get_slot<slot_of(SA, Blade)>(a) + get_slot<slot_of(SB, Blade)>(b));
-  } else if constexpr (has_blade(SA, Blade)) {
-    return T(get_slot<slot_of(SA, Blade)>(a));
+      return T(*x + *y);
+  } else if constexpr (InA) {
+    return T(*x);
   } else if constexpr (Subtract) {
-    return T(-get_slot<slot_of(SB, Blade)>(b));
+    return T(-*y);
   } else {
-    return T(get_slot<slot_of(SB, Blade)>(b));
+    return T(*y);
   }
 }
 
@@ -29,10 +30,14 @@ template <bool Subtract, value A, value B>
 constexpr auto add_values(const A& a, const B& b) {
   check_same_algebra<A, B>();
   using T = common_scalar_t<scalar_of<A>, scalar_of<B>>;
-  constexpr shape_t S = shape_of<A> | shape_of<B>;
+  constexpr shape_t SA = shape_of<A>, SB = shape_of<B>, S = SA | SB;
+  const auto pa = slot_pointers(a);
+  const auto pb = slot_pointers(b);
   return [&]<std::size_t... K>(std::index_sequence<K...>) {
-    return make_result<algebra_of<A>, T, S>(
-        std::array<T, sizeof...(K)>{sum_blade<blade_at(S, K), T, Subtract>(a, b)...});
+    return make_result<algebra_of<A>, T, S>(std::array<T, sizeof...(K)>{
+        sum_blade<T, Subtract, has_blade(SA, blades_of<S>.b[K]), has_blade(SB, blades_of<S>.b[K])>(
+            pa.p[has_blade(SA, blades_of<S>.b[K]) ? slot_of(SA, blades_of<S>.b[K]) : 0],
+            pb.p[has_blade(SB, blades_of<S>.b[K]) ? slot_of(SB, blades_of<S>.b[K]) : 0])...});
   }(std::make_index_sequence<shape_size(S)>{});
 }
 
@@ -40,8 +45,9 @@ constexpr auto add_values(const A& a, const B& b) {
 template <class T, value A, class F>
 constexpr auto map_coefficients(const A& a, F f) {
   constexpr shape_t S = shape_of<A>;
+  const auto p = slot_pointers(a);
   return [&]<std::size_t... K>(std::index_sequence<K...>) {
-    return make_result<algebra_of<A>, T, S>(std::array<T, sizeof...(K)>{T(f(get_slot<K>(a)))...});
+    return make_result<algebra_of<A>, T, S>(std::array<T, sizeof...(K)>{T(f(*p.p[K]))...});
   }(std::make_index_sequence<shape_size(S)>{});
 }
 }  // namespace detail

@@ -38,7 +38,8 @@ struct plan_data {
 // no instantiation. Written for the compilers' constant evaluators: plain arrays (no operator[]
 // calls), builtins for the bit scans, two passes over the operand blade pairs (count, place).
 template <std::size_t Cap, std::size_t NB>
-constexpr plan_data<Cap> compute_plan(const table_entry* table, shape_t sa, shape_t sb, bool binary, shape_t keep) {
+constexpr plan_data<Cap> compute_plan(const table_entry* table, const shape_t* rows, shape_t sa, shape_t sb,
+                                      bool binary, shape_t keep) {
   struct found {  // no default member initializers: the array is not zero-filled first
     std::uint8_t i, j, index;
     int coef;
@@ -48,18 +49,27 @@ constexpr plan_data<Cap> compute_plan(const table_entry* table, shape_t sa, shap
   std::uint16_t positives[NB] = {}, totals[NB] = {};
   std::size_t n = 0;
   std::uint8_t i = 0;
+  const auto add = [&](std::uint8_t j, const table_entry& e, shape_t y) {
+    if (!((keep >> e.index) & 1u)) return;
+    all[n++] = {i, j, e.index, e.coef};
+    p.needed_b |= y;
+    ++totals[e.index];
+    if (e.coef > 0) ++positives[e.index];
+  };
   for (shape_t x = sa; x != 0; x &= x - 1, ++i) {
-    const table_entry* const row = table + static_cast<std::size_t>(__builtin_ctzll(x)) * (binary ? NB : 1);
-    std::uint8_t j = 0;
-    for (shape_t y = binary ? sb : 1; y != 0; y &= y - 1, ++j) {
-      const table_entry e = row[binary ? __builtin_ctzll(y) : 0];
-      if (e.coef == 0 || !((keep >> e.index) & 1u)) continue;
-      all[n++] = {i, j, e.index, e.coef};
-      p.needed_a |= x & (~x + 1);
-      if (binary) p.needed_b |= y & (~y + 1);
-      ++totals[e.index];
-      if (e.coef > 0) ++positives[e.index];
+    const std::size_t a = static_cast<std::size_t>(__builtin_ctzll(x));
+    const std::size_t before = n;
+    if (binary) {
+      // Only the blades b of sb whose product with a is non-zero (rows[a], from the table).
+      for (shape_t y = rows[a] & sb; y != 0; y &= y - 1) {
+        const std::size_t b = static_cast<std::size_t>(__builtin_ctzll(y));
+        const auto j = static_cast<std::uint8_t>(__builtin_popcountll(sb & ((shape_t{2} << b) - 1)) - 1);
+        add(j, table[a * NB + b], y & (~y + 1));
+      }
+    } else if (table[a].coef != 0) {
+      add(0, table[a], 0);
     }
+    if (n != before) p.needed_a |= x & (~x + 1);
   }
   p.count = n;
   std::uint16_t next_positive[NB] = {}, next_negative[NB] = {};
@@ -82,13 +92,27 @@ constexpr plan_data<Cap> compute_plan(const table_entry* table, shape_t sa, shap
   return p;
 }
 
+// For a binary table: rows[a] = the blades b with a non-zero product a (op) b, so that a plan
+// visits only the pairs that give a term (a dot product of two motors: 8 pairs of 64).
+template <class Op, class Alg>
+inline constexpr auto nonzero_rows = [] {
+  std::array<shape_t, blade_count<Alg>> r{};
+  if constexpr (Op::template table<Alg>.size() == blade_count<Alg> * blade_count<Alg>) {
+    const table_entry* const t = Op::template table<Alg>.data();
+    for (std::size_t a = 0; a < blade_count<Alg>; ++a)
+      for (std::size_t b = 0; b < blade_count<Alg>; ++b)
+        if (t[a * blade_count<Alg> + b].coef != 0) r[a] |= shape_t{1} << b;
+  }
+  return r;
+}();
+
 // The terms of one product (Binary) or unary map for operand shapes SA (and SB). Keep: the
 // result blades wanted (an enclosing projection or target); the others are not computed.
 template <class Alg, class Op, shape_t SA, shape_t SB, shape_t Keep, bool Binary>
 struct product_plan {
   static constexpr plan_data<shape_size(SA) * (Binary ? shape_size(SB) : 1)> data =
-      compute_plan<shape_size(SA) * (Binary ? shape_size(SB) : 1), blade_count<Alg>>(Op::template table<Alg>.data(),
-                                                                                    SA, SB, Binary, Keep);
+      compute_plan<shape_size(SA) * (Binary ? shape_size(SB) : 1), blade_count<Alg>>(
+          Op::template table<Alg>.data(), nonzero_rows<Op, Alg>.data(), SA, SB, Binary, Keep);
   static constexpr shape_t shape = data.shape;
   static constexpr std::size_t size = shape_size(shape);
   // The operand blades that reach a kept result blade (what a lazy operand must compute).
@@ -150,6 +174,13 @@ constexpr void accumulate(T& acc, const X& x) {
   }
 }
 
+// Above this many terms a kernel expands its terms in a braced list (evaluated in order, as the
+// comma fold): g++ 12 takes time quadratic in the length of a comma fold expression (1024 terms,
+// a dense product in 5 dimensions, cost 15 times what a braced list does), and clang 14 nests a
+// fold one bracket per term (its default limit, 256, is a dense product of rigid3). Short
+// kernels (every named-type product) keep the fold, which compiles a little faster at -O2.
+inline constexpr std::size_t large_kernel = 128;
+
 // The index sequence over a plan's terms.
 template <class Op, shape_t Keep, class A, class B>
 using binary_terms =
@@ -171,9 +202,17 @@ constexpr auto binary_product(const A& a, const B& b, std::index_sequence<K...>)
   std::array<T, Plan::size> r;  // every slot is assigned by its first term
   T* const rp = r.data();
   (void)pa, (void)pb, (void)rp;
-  (accumulate<T, Plan::data.terms[K].coef, Plan::data.terms[K].first>(
-       rp[Plan::data.terms[K].slot], *pa.p[Plan::data.terms[K].sa], *pb.p[Plan::data.terms[K].sb]),
-   ...);
+  if constexpr (sizeof...(K) <= large_kernel) {
+    (accumulate<T, Plan::data.terms[K].coef, Plan::data.terms[K].first>(
+         rp[Plan::data.terms[K].slot], *pa.p[Plan::data.terms[K].sa], *pb.p[Plan::data.terms[K].sb]),
+     ...);
+  } else {
+    const bool in_order[] = {(accumulate<T, Plan::data.terms[K].coef, Plan::data.terms[K].first>(
+                                  rp[Plan::data.terms[K].slot], *pa.p[Plan::data.terms[K].sa],
+                                  *pb.p[Plan::data.terms[K].sb]),
+                              true)...};
+    (void)in_order;
+  }
   return make_result<Alg, T, Plan::shape>(r);
 }
 
@@ -186,9 +225,16 @@ constexpr auto unary_product(const A& a, std::index_sequence<K...>) {
   std::array<T, Plan::size> r;  // every slot is assigned by its first term
   T* const rp = r.data();
   (void)pa, (void)rp;
-  (accumulate<T, Plan::data.terms[K].coef, Plan::data.terms[K].first>(rp[Plan::data.terms[K].slot],
-                                                                      *pa.p[Plan::data.terms[K].sa]),
-   ...);
+  if constexpr (sizeof...(K) <= large_kernel) {
+    (accumulate<T, Plan::data.terms[K].coef, Plan::data.terms[K].first>(rp[Plan::data.terms[K].slot],
+                                                                        *pa.p[Plan::data.terms[K].sa]),
+     ...);
+  } else {
+    const bool in_order[] = {(accumulate<T, Plan::data.terms[K].coef, Plan::data.terms[K].first>(
+                                  rp[Plan::data.terms[K].slot], *pa.p[Plan::data.terms[K].sa]),
+                              true)...};
+    (void)in_order;
+  }
   return make_result<Alg, T, Plan::shape>(r);
 }
 

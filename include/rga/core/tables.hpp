@@ -18,49 +18,78 @@ using binary_table = std::array<table_entry, blade_count<A> * blade_count<A>>;
 template <algebra_descriptor A>
 using unary_table = std::array<table_entry, blade_count<A>>;
 
+// The tables are built in constant evaluation, once per algebra and operation; the code below is
+// written for the compilers' evaluators, which pay for every call and every std::array subscript:
+// the basis is read once into plain arrays, bit loops run over set bits only, results are written
+// through a pointer. (A product table of rigid3 took a few hundred thousand evaluation steps
+// before; the umbrella header builds about a dozen tables.)
+
 // Sign of reordering canonical(a) canonical(b) into ascending order: each vector of b passes
 // every vector of a with a larger index.
 constexpr int reorder_sign(std::uint32_t a, std::uint32_t b) {
   int swaps = 0;
-  for (int v = 0; v < 32; ++v)
-    if (b & (1u << v)) swaps += std::popcount(a >> (v + 1));
+  for (std::uint32_t x = b; x != 0; x &= x - 1) swaps += __builtin_popcount(a >> (__builtin_ctz(x) + 1));
   return (swaps % 2) ? -1 : 1;
 }
 
-// Product of named blades i and j under the geometric product (or, with exterior = true, the
-// wedge product, which keeps only disjoint blades).
+// The basis of A in plain arrays: mask, sign and (by mask) index of each blade, and the metric.
+template <algebra_descriptor A>
+struct flat_basis {
+  std::uint32_t mask[blade_count<A>];
+  int sign[blade_count<A>];
+  std::uint8_t index_of_mask[blade_count<A>];
+  int metric[A::dim];
+
+  constexpr flat_basis() : mask{}, sign{}, index_of_mask{}, metric{} {
+    for (std::size_t i = 0; i < blade_count<A>; ++i) {
+      mask[i] = A::basis.blades[i].mask;
+      sign[i] = A::basis.blades[i].sign;
+      index_of_mask[i] = A::basis.index_of_mask[i];
+    }
+    for (std::size_t v = 0; v < A::dim; ++v) metric[v] = A::metric[v];
+  }
+
+  // Product of named blades i and j under the geometric product (or, with exterior = true, the
+  // wedge product, which keeps only disjoint blades).
+  constexpr table_entry product(std::size_t i, std::size_t j, bool exterior) const {
+    const std::uint32_t common = mask[i] & mask[j];
+    if (exterior && common) return {};
+    int coef = sign[i] * sign[j] * reorder_sign(mask[i], mask[j]);
+    for (std::uint32_t c = common; c != 0; c &= c - 1) coef *= metric[__builtin_ctz(c)];
+    if (coef == 0) return {};
+    const std::uint8_t k = index_of_mask[mask[i] ^ mask[j]];
+    return {coef * sign[k], k};  // canonical(result) = sign * named(result)
+  }
+};
+
+// Product of named blades i and j (see flat_basis::product).
 template <algebra_descriptor A>
 constexpr table_entry named_product(std::size_t i, std::size_t j, bool exterior) {
-  const auto& bi = A::basis.blades[i];
-  const auto& bj = A::basis.blades[j];
-  const std::uint32_t common = bi.mask & bj.mask;
-  if (exterior && common) return {};
-  int coef = bi.sign * bj.sign * reorder_sign(bi.mask, bj.mask);
-  for (std::size_t v = 0; v < A::dim; ++v)
-    if (common & (1u << v)) coef *= A::metric[v];
-  if (coef == 0) return {};
-  const std::uint8_t k = A::basis.index_of_mask[bi.mask ^ bj.mask];
-  return {coef * A::basis.blades[k].sign, k};  // canonical(result) = sign * named(result)
+  return flat_basis<A>{}.product(i, j, exterior);
 }
 
 template <algebra_descriptor A>
 constexpr binary_table<A> make_product_table(bool exterior) {
+  const flat_basis<A> basis{};
   binary_table<A> t{};
+  table_entry* const out = t.data();
   for (std::size_t i = 0; i < blade_count<A>; ++i)
-    for (std::size_t j = 0; j < blade_count<A>; ++j) t[i * blade_count<A> + j] = named_product<A>(i, j, exterior);
+    for (std::size_t j = 0; j < blade_count<A>; ++j) out[i * blade_count<A> + j] = basis.product(i, j, exterior);
   return t;
 }
 
 // Complements: u ^ right(u) = antiscalar, left(u) ^ u = antiscalar.
 template <algebra_descriptor A>
 constexpr unary_table<A> make_complement_table(bool right) {
+  const flat_basis<A> basis{};
   unary_table<A> t{};
+  table_entry* const out = t.data();
   constexpr std::uint32_t all = blade_count<A> - 1;
   for (std::size_t i = 0; i < blade_count<A>; ++i) {
-    const std::uint8_t k = A::basis.index_of_mask[all ^ A::basis.blades[i].mask];
-    const table_entry w = right ? named_product<A>(i, k, true) : named_product<A>(k, i, true);
+    const std::uint8_t k = basis.index_of_mask[all ^ basis.mask[i]];
+    const table_entry w = right ? basis.product(i, k, true) : basis.product(k, i, true);
     // w.coef is +-1 times the antiscalar; the complement is (1/w.coef) blade k = w.coef blade k.
-    t[i] = {w.coef, k};
+    out[i] = {w.coef, k};
   }
   return t;
 }
@@ -69,10 +98,13 @@ constexpr unary_table<A> make_complement_table(bool right) {
 template <algebra_descriptor A>
 constexpr unary_table<A> compose(const unary_table<A>& f, const unary_table<A>& g) {
   unary_table<A> t{};
+  table_entry* const out = t.data();
+  const table_entry* const fs = f.data();
+  const table_entry* const gs = g.data();
   for (std::size_t i = 0; i < blade_count<A>; ++i) {
-    if (g[i].coef == 0) continue;
-    const table_entry h = f[g[i].index];
-    if (h.coef != 0) t[i] = {g[i].coef * h.coef, h.index};
+    if (gs[i].coef == 0) continue;
+    const table_entry h = fs[gs[i].index];
+    if (h.coef != 0) out[i] = {gs[i].coef * h.coef, h.index};
   }
   return t;
 }
@@ -80,14 +112,18 @@ constexpr unary_table<A> compose(const unary_table<A>& f, const unary_table<A>& 
 // De Morgan: left(op(right(a), right(b))), the anti-operation of a binary table.
 template <algebra_descriptor A>
 constexpr binary_table<A> make_anti_table(const binary_table<A>& op) {
-  const auto r = make_complement_table<A>(true);
-  const auto l = make_complement_table<A>(false);
+  const auto right = make_complement_table<A>(true);
+  const auto left = make_complement_table<A>(false);
+  const table_entry* const r = right.data();
+  const table_entry* const l = left.data();
+  const table_entry* const ops = op.data();
   binary_table<A> t{};
+  table_entry* const out = t.data();
   for (std::size_t i = 0; i < blade_count<A>; ++i)
     for (std::size_t j = 0; j < blade_count<A>; ++j) {
-      const table_entry p = op[r[i].index * blade_count<A> + r[j].index];
+      const table_entry p = ops[r[i].index * blade_count<A> + r[j].index];
       if (p.coef == 0) continue;
-      t[i * blade_count<A> + j] = {r[i].coef * r[j].coef * p.coef * l[p.index].coef, l[p.index].index};
+      out[i * blade_count<A> + j] = {r[i].coef * r[j].coef * p.coef * l[p.index].coef, l[p.index].index};
     }
   return t;
 }
@@ -95,10 +131,13 @@ constexpr binary_table<A> make_anti_table(const binary_table<A>& op) {
 // Reverse (sign by grade) and antireverse (sign by antigrade).
 template <algebra_descriptor A>
 constexpr unary_table<A> make_reverse_table(bool anti) {
+  const flat_basis<A> basis{};
   unary_table<A> t{};
+  table_entry* const out = t.data();
   for (std::size_t i = 0; i < blade_count<A>; ++i) {
-    const int g = anti ? static_cast<int>(A::dim) - grade<A>(i) : grade<A>(i);
-    t[i] = {((g * (g - 1) / 2) % 2) ? -1 : 1, static_cast<std::uint8_t>(i)};
+    const int grade_i = __builtin_popcount(basis.mask[i]);
+    const int g = anti ? static_cast<int>(A::dim) - grade_i : grade_i;
+    out[i] = {((g * (g - 1) / 2) % 2) ? -1 : 1, static_cast<std::uint8_t>(i)};
   }
   return t;
 }
@@ -107,12 +146,14 @@ constexpr unary_table<A> make_reverse_table(bool anti) {
 // Antimetric exomorphism (weight): by the product over the vectors it lacks. So G * antiG = det.
 template <algebra_descriptor A>
 constexpr unary_table<A> make_metric_table(bool anti) {
+  const flat_basis<A> basis{};
   unary_table<A> t{};
+  table_entry* const out = t.data();
   for (std::size_t i = 0; i < blade_count<A>; ++i) {
     int coef = 1;
     for (std::size_t v = 0; v < A::dim; ++v)
-      if (((A::basis.blades[i].mask >> v) & 1u) != static_cast<unsigned>(anti)) coef *= A::metric[v];
-    t[i] = {coef, static_cast<std::uint8_t>(i)};
+      if (((basis.mask[i] >> v) & 1u) != static_cast<unsigned>(anti)) coef *= basis.metric[v];
+    out[i] = {coef, static_cast<std::uint8_t>(i)};
   }
   return t;
 }
@@ -120,11 +161,13 @@ constexpr unary_table<A> make_metric_table(bool anti) {
 // Dot (a^T G b, scalar) and antidot (a^T antiG b, antiscalar): only equal blades pair up.
 template <algebra_descriptor A>
 constexpr binary_table<A> make_dot_table(bool anti) {
-  const auto g = make_metric_table<A>(anti);
+  const auto metric = make_metric_table<A>(anti);
+  const table_entry* const g = metric.data();
   binary_table<A> t{};
-  const auto out = static_cast<std::uint8_t>(anti ? antiscalar_index<A> : scalar_index<A>);
+  table_entry* const out = t.data();
+  const auto index = static_cast<std::uint8_t>(anti ? antiscalar_index<A> : scalar_index<A>);
   for (std::size_t i = 0; i < blade_count<A>; ++i)
-    if (g[i].coef != 0) t[i * blade_count<A> + i] = {g[i].coef, out};
+    if (g[i].coef != 0) out[i * blade_count<A> + i] = {g[i].coef, index};
   return t;
 }
 
