@@ -62,18 +62,40 @@ struct point_data {
   }
 };
 
+// Lines and planes as arrays of structures, and the same items in one array per member
+// (declaration order: vx..mz, x..w) for the column batch and its copy baseline.
 template <class T, class Named, class Hand>
 struct flat_data {
+  static constexpr std::size_t members = sizeof(Named) / sizeof(T);
   rga::motor<T> q = the_motor<T>();
   bench::vec<Named> in, out;
   bench::vec<Hand> hin, hout;
+  std::array<bench::vec<T>, members> col, col_out;
   template <class Gen>
   flat_data(std::size_t n, Gen gen) : in(n), out(n), hin(n), hout(n) {
     bench::rng r(13);
+    for (auto& c : col) c.resize(n);
+    for (auto& c : col_out) c.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       in[i] = gen(r);
       hin[i] = bench::to_hand(in[i]);
+      T m[members];
+      std::memcpy(m, &in[i], sizeof m);
+      for (std::size_t c = 0; c < members; ++c) col[c][i] = m[c];
     }
+  }
+  // rga::line_columns / plane_columns over the member arrays.
+  template <template <class> class Columns>
+  auto columns_in() const {
+    return [&]<std::size_t... K>(std::index_sequence<K...>) {
+      return Columns<const T>{std::span<const T>(col[K])...};
+    }(std::make_index_sequence<members>{});
+  }
+  template <template <class> class Columns>
+  auto columns_out() {
+    return [&]<std::size_t... K>(std::index_sequence<K...>) {
+      return Columns<T>{std::span<T>(col_out[K])...};
+    }(std::make_index_sequence<members>{});
   }
 };
 template <class T>
@@ -189,12 +211,27 @@ void register_flat(const char* kind, std::size_t n) {
   reg("copy_aos", [](benchmark::State& st, Data& d, std::size_t n) {
     run_items(st, n, bytes, [&] { std::memcpy(d.out.data(), d.in.data(), n * sizeof(Named)); });
   });
+  reg("copy_soa", [](benchmark::State& st, Data& d, std::size_t n) {
+    run_items(st, n, bytes, [&] {
+      for (std::size_t c = 0; c < Data::members; ++c) std::memcpy(d.col_out[c].data(), d.col[c].data(), n * sizeof(T));
+    });
+  });
 #if RGA_BENCH_HAVE_BATCH
   reg("batch_aos", [](benchmark::State& st, Data& d, std::size_t n) {
     rga::motor<T> q = d.q;
     run_items(st, n, bytes, [&] {
       benchmark::DoNotOptimize(q);
       rga::transform(q, std::span<const Named>(d.in), std::span<Named>(d.out));
+    });
+  });
+  reg("batch_soa", [](benchmark::State& st, Data& d, std::size_t n) {
+    rga::motor<T> q = d.q;
+    run_items(st, n, bytes, [&] {
+      benchmark::DoNotOptimize(q);
+      if constexpr (std::is_same_v<Named, rga::line<T>>)
+        rga::transform(q, d.template columns_in<rga::line_columns>(), d.template columns_out<rga::line_columns>());
+      else
+        rga::transform(q, d.template columns_in<rga::plane_columns>(), d.template columns_out<rga::plane_columns>());
     });
   });
 #endif
@@ -290,6 +327,22 @@ void check_transform_for() {
     }
 #endif
   }
+#if RGA_BENCH_HAVE_BATCH
+  // The column batches of lines and planes (benchmarks line/batch_soa, plane/batch_soa).
+  auto check_columns = [t]<class Data, template <class> class Columns>(Data d, const char* what) {
+    rga::transform(d.q, d.template columns_in<Columns>(), d.template columns_out<Columns>());
+    for (std::size_t i = 0; i < d.in.size(); ++i) {
+      T m[Data::members];
+      for (std::size_t c = 0; c < Data::members; ++c) m[c] = d.col_out[c][i];
+      auto got = d.in[i];
+      std::memcpy(&got, m, sizeof m);
+      expect_close(what, t, comps(to_hand(got)), comps(to_hand(rga::transform(d.q, d.in[i]))));
+    }
+  };
+  check_columns.template operator()<line_data<T>, rga::line_columns>(line_data<T>(61), "rga batch transform (line columns)");
+  check_columns.template operator()<plane_data<T>, rga::plane_columns>(plane_data<T>(61),
+                                                                      "rga batch transform (plane columns)");
+#endif
 }
 
 }  // namespace

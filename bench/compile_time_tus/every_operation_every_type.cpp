@@ -96,10 +96,24 @@ double unary_ops(const A& a) {
   return add.s;
 }
 
+// every_operation_every_type_untraced.cpp builds this file with the sandwiches as two eager
+// products (X ⟇ u, then ⟇ X̰): the difference of the two TUs is the cost of tracing.
+#ifdef RGA_PROBE_UNTRACED
+template <class X, class U>
+auto traced_sandwich(const X& x, const U& u) {
+  return geometric_antiproduct(geometric_antiproduct(x, u), antireverse(x));
+}
+#else
+template <class X, class U>
+auto traced_sandwich(const X& x, const U& u) {
+  return sandwich(x, u);
+}
+#endif
+
 template <class X, class U>
 double motion_ops(const X& x, const U& u) {
   sink add;
-  add(sandwich(x, u));
+  add(traced_sandwich(x, u));
   add(transform(x, u));
   return add.s;
 }
@@ -132,9 +146,9 @@ double every_operation_every_type(const point<T>& p, const point<T>& q, const li
     return motion_ops(x, p) + motion_ops(x, l) + motion_ops(x, g) + motion_ops(x, m) + motion_ops(x, f);
   };
   add.s += moved(m) + moved(f);
-  add(sandwich(g, p));
-  add(sandwich(g, l));
-  add(sandwich(g, g));
+  add(traced_sandwich(g, p));
+  add(traced_sandwich(g, l));
+  add(traced_sandwich(g, g));
   add(inverse(m));
   add(inverse(f));
 
