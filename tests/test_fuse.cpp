@@ -286,6 +286,15 @@ TEST_CASE("fuse's sandwich and rga::sandwich: same shapes, values and operation 
   CHECK(count_of([&] { return rga::sandwich(cq, cm); }) == op_counts{56, 152, 0, 0});
   CHECK(count_of([&] { return sandwich_kernel(cf, cp); }) == op_counts{35, 60, 0, 0});
   CHECK(count_of([&] { return rga::sandwich(cf, cp); }) == op_counts{35, 60, 0, 0});
+
+  // Mixed scalars: like fuse, rga::sandwich computes its cells in the common type, so a float
+  // motor on a double point is as exact as the same motor widened to double first (cells
+  // rounded to float would be ~1e-7 off).
+  const auto qf = rga::value_cast<rga::motor<float>>(q);
+  static_assert(std::is_same_v<decltype(rga::sandwich(qf, p)), rga::point<double>>);
+  static_assert(std::is_same_v<decltype(sandwich_kernel(qf, p)), rga::point<double>>);
+  CHECK(same_dense(rga::sandwich(qf, p), rga::sandwich(rga::value_cast<rga::motor<double>>(qf), p), 1e-14));
+  CHECK(same_dense(rga::sandwich(qf, l), sandwich_kernel(qf, l), 1e-14));
 }
 
 // ---- shapes: terms that cancel leave the result type ----------------------------------------

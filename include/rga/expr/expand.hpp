@@ -53,6 +53,10 @@ struct trace_context {
 using term_bound = std::array<std::uint64_t, 64>;
 inline constexpr std::uint64_t bound_cap = std::uint64_t{1} << 40;
 constexpr std::uint64_t saturated(std::uint64_t x) { return x < bound_cap ? x : bound_cap; }
+// x · y for two saturated bounds, saturated without wrapping (x, y ≤ bound_cap).
+constexpr std::uint64_t saturated_product(std::uint64_t x, std::uint64_t y) {
+  return (y != 0 && x > bound_cap / y) ? bound_cap : x * y;
+}
 
 template <class Alg, shape_t S>
 constexpr term_bound shape_bound() {
@@ -110,7 +114,7 @@ struct expand<binary_node<Op, L, R>> {
     term_bound out{};
     for (std::size_t a = 0; a < nb; ++a)
       for (std::size_t b = 0; b < nb; ++b)
-        if (const auto e = table[a * nb + b]; e.coef != 0) out[e.index] = saturated(out[e.index] + l[a] * r[b]);
+        if (const auto e = table[a * nb + b]; e.coef != 0) out[e.index] = saturated(out[e.index] + saturated_product(l[a], r[b]));
     return out;
   }
   static constexpr poly_set run(trace_context& ctx) {
@@ -123,7 +127,7 @@ struct expand<binary_node<Op, L, R>> {
     for (std::size_t a = 0; a < nb; ++a)
       if (lb[a] != lb[a + 1])
         for (std::size_t b = 0; b < nb; ++b)
-          if (table[a * nb + b].coef != 0) raw += (lb[a + 1] - lb[a]) * (rb[b + 1] - rb[b]);
+          if (table[a * nb + b].coef != 0) raw += std::size_t(lb[a + 1] - lb[a]) * std::size_t(rb[b + 1] - rb[b]);
     term_accumulator acc(raw);
     for (std::size_t a = 0; a < nb; ++a) {
       if (lb[a] == lb[a + 1]) continue;

@@ -24,6 +24,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <tuple>
 #include <utility>
 
@@ -106,6 +107,8 @@ constexpr void fuse_node_value(T& q, const T* parent, const T& var) {
 // |coef| · node, without a multiply for 1 and 2; the constant |coef| for a term without a node.
 template <class T, long long Coef, bool HasNode>
 constexpr T fuse_term_value(const T* node) {
+  static_assert(Coef >= -2147483647 && Coef <= 2147483647,
+                "rga: fuse: a coefficient of the expanded kernel does not fit in an int");
   if constexpr (!HasNode)
     return T(static_cast<int>(Coef));
   else if constexpr (Coef == 1)
@@ -363,8 +366,13 @@ struct fuse_plan {
     using X = std::remove_cvref_t<decltype(x)>;
     if constexpr (value<X>)
       return T(*slot_pointers(x).p[var.slot]);
-    else if constexpr (requires { x.s; typename X::reciprocal_tag; })
+    else if constexpr (requires { x.s; typename X::reciprocal_tag; }) {
+      static_assert(!(std::numeric_limits<T>::is_specialized && std::numeric_limits<T>::is_integer),
+                    "rga: fuse: a division in a fused body needs a non-integer kernel scalar (it "
+                    "multiplies by 1 / s, which is 0 in integers); divide outside the kernel or "
+                    "pass floating-point arguments");
       return T(T(1) / T(x.s));
+    }
     else
       return T(x);  // a scalar leaf
   }

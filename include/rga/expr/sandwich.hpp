@@ -12,6 +12,7 @@
 #include <array>
 #include <cstddef>
 #include <tuple>
+#include <type_traits>
 #include <utility>
 
 #include "../core/multivector.hpp"
@@ -48,6 +49,8 @@ struct sandwich_operator {
 
   template <value X>
   constexpr explicit sandwich_operator(const X& x) {
+    static_assert(std::is_same_v<algebra_of<X>, Alg>, "rga: sandwich_operator built from a value of another algebra");
+    static_assert(shape_of<X> == SX, "rga: sandwich_operator built from an operator of another shape");
     plan::template eval_cells<T>(std::tie(x), cells);
   }
 
@@ -68,7 +71,10 @@ constexpr auto make_sandwich_operator(const X& x) {
 template <value X, value U>
 constexpr auto sandwich(const X& x, const U& u) {
   check_same_algebra<X, U>();
-  return make_sandwich_operator<shape_of<U>>(x)(u);
+  // The cells in the common scalar type, as fuse computes them (a float motor on a double point
+  // keeps double cells).
+  using T = common_scalar_t<scalar_of<X>, scalar_of<U>>;
+  return sandwich_operator<algebra_of<X>, T, shape_of<X>, shape_of<U>>(x)(u);
 }
 
 // The result shape of a sandwich, for static checks.
