@@ -400,6 +400,35 @@ RGA_ALWAYS_INLINE V scatter_raw(const std::array<V, N>& members, std::index_sequ
   return acc;
 }
 
+// Six-scalar items (lines) on four lanes (SSE floats, AVX doubles), by pairs of members: four
+// items are six raw vectors; first each pair of members (2p, 2p + 1) of items 0, 1 and of items 2,
+// 3 is gathered into one vector (two lanes from each of two raw vectors: one shufps), then split
+// into the two member vectors (one more each). 12 shuffles per four items each way, each of a
+// form SSE2 has one instruction for (shufps, unpcklps, unpckhps); the general chain above takes
+// 18 steps that mostly are not. Float lines at -O2: 3.3 -> 2.0 ns per line in cache (bench
+// line/batch_aos/float/4096).
+template <class V>
+RGA_ALWAYS_INLINE std::array<V, 6> gather_six_by_four(const std::array<V, 6>& r) {
+  const V t[3] = {__builtin_shufflevector(r[0], r[1], 0, 1, 6, 7), __builtin_shufflevector(r[0], r[2], 2, 3, 4, 5),
+                  __builtin_shufflevector(r[1], r[2], 0, 1, 6, 7)};  // items 0, 1
+  const V u[3] = {__builtin_shufflevector(r[3], r[4], 0, 1, 6, 7), __builtin_shufflevector(r[3], r[5], 2, 3, 4, 5),
+                  __builtin_shufflevector(r[4], r[5], 0, 1, 6, 7)};  // items 2, 3
+  return {__builtin_shufflevector(t[0], u[0], 0, 2, 4, 6), __builtin_shufflevector(t[0], u[0], 1, 3, 5, 7),
+          __builtin_shufflevector(t[1], u[1], 0, 2, 4, 6), __builtin_shufflevector(t[1], u[1], 1, 3, 5, 7),
+          __builtin_shufflevector(t[2], u[2], 0, 2, 4, 6), __builtin_shufflevector(t[2], u[2], 1, 3, 5, 7)};
+}
+template <class V>
+RGA_ALWAYS_INLINE std::array<V, 6> scatter_six_by_four(const std::array<V, 6>& m) {
+  V t[3], u[3];  // t[p]: members 2p, 2p + 1 of items 0 and 1; u[p]: of items 2 and 3
+  for (std::size_t p = 0; p < 3; ++p) {
+    t[p] = __builtin_shufflevector(m[2 * p], m[2 * p + 1], 0, 4, 1, 5);
+    u[p] = __builtin_shufflevector(m[2 * p], m[2 * p + 1], 2, 6, 3, 7);
+  }
+  return {__builtin_shufflevector(t[0], t[1], 0, 1, 4, 5), __builtin_shufflevector(t[2], t[0], 0, 1, 6, 7),
+          __builtin_shufflevector(t[1], t[2], 2, 3, 6, 7), __builtin_shufflevector(u[0], u[1], 0, 1, 4, 5),
+          __builtin_shufflevector(u[2], u[0], 0, 1, 6, 7), __builtin_shufflevector(u[1], u[2], 2, 3, 6, 7)};
+}
+
 template <class Map, class U, std::size_t... K>
 void run_packed(const Map& f, const U* in, U* out, std::size_t n, std::index_sequence<K...> slots) {
   using T = scalar_of<U>;
@@ -415,12 +444,20 @@ void run_packed(const Map& f, const U* in, U* out, std::size_t n, std::index_seq
     std::array<V, N> raw;
     __builtin_memcpy(static_cast<void*>(raw.data()), static_cast<const void*>(in + i), sizeof raw);
     // members (declaration order = memory order) -> slots (basis order) and back
-    const std::array<V, N> by_member{gather_member<V, N, W, K>(raw, rest)...};
+    std::array<V, N> by_member;
+    if constexpr (N == 6 && W == 4)
+      by_member = gather_six_by_four(raw);
+    else
+      by_member = {gather_member<V, N, W, K>(raw, rest)...};
     const std::array<V, N> u{by_member[layout::member_of_slot[K]]...};
     const auto r = Map::apply(lanes, u);
     std::array<V, N> result_member;
     ((result_member[layout::member_of_slot[K]] = r[K]), ...);
-    const std::array<V, N> back{scatter_raw<V, N, W, K>(result_member, rest)...};
+    std::array<V, N> back;
+    if constexpr (N == 6 && W == 4)
+      back = scatter_six_by_four(result_member);
+    else
+      back = {scatter_raw<V, N, W, K>(result_member, rest)...};
     __builtin_memcpy(static_cast<void*>(out + i), static_cast<const void*>(back.data()), sizeof back);
   }
   for (; i < n; ++i) items_step<Map, T>(f.m, in + i, out + i, slots);
