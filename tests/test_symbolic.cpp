@@ -4,6 +4,7 @@
 
 #include <rga/rga.hpp>
 #include <rga/symbolic.hpp>
+#include <rga/symbolic.hpp>
 #if __has_include(<rga/expr/expression.hpp>)
 #include <rga/expr/expression.hpp>
 #define RGA_TEST_HAVE_EXPRESSIONS 1

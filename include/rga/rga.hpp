@@ -21,4 +21,3 @@
 #include "rigid3/constants.hpp"
 #include "rigid3/motion.hpp"
 #include "rigid3/types.hpp"
-#include "symbolic.hpp"
