@@ -4,6 +4,7 @@
 #define RGA_THROW_ON_PRECONDITION
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <limits>
 #include <vector>
 
@@ -61,6 +62,18 @@ void check_items(const X& x, rng& r, Make make) {
     std::vector<U> same = in;
     transform(x, std::span<const U>(same), std::span<U>(same));
     for (std::size_t i = 0; i < n; ++i) CHECK(near_value(same[i], out[i], 0.0));
+    // output (and input) spans starting 1 to 7 items into their arrays: the batch moves the first
+    // items one at a time until its vector stores are aligned, whatever the input's alignment
+    for (std::size_t shift_out = 1; shift_out < 8; ++shift_out) {
+      const std::size_t shift_in = (3 * shift_out) % 8;
+      std::vector<U> in_buf(n + shift_in), out_buf(n + shift_out);
+      std::copy(in.begin(), in.end(), in_buf.begin() + std::ptrdiff_t(shift_in));
+      transform(x, std::span<const U>(in_buf.data() + shift_in, n), std::span<U>(out_buf.data() + shift_out, n));
+      for (std::size_t i = 0; i < n; ++i) {
+        INFO("n " << n << " item " << i << " output shifted by " << shift_out << " items, input by " << shift_in);
+        CHECK(near_value(out_buf[shift_out + i], transform(x, in[i]), tolerance<T>()));
+      }
+    }
   }
 }
 

@@ -8,3 +8,10 @@
 #else
 #define RGA_ALWAYS_INLINE inline
 #endif
+
+// The same for a lambda's call operator (written after the parameter list).
+#if defined(__GNUC__) || defined(__clang__)
+#define RGA_ALWAYS_INLINE_LAMBDA __attribute__((always_inline))
+#else
+#define RGA_ALWAYS_INLINE_LAMBDA
+#endif

@@ -24,6 +24,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <type_traits>
 #include <utility>
@@ -289,6 +290,40 @@ RGA_ALWAYS_INLINE V spread(const V& v, std::index_sequence<L...>) {
   return __builtin_shufflevector(v, v, (L / 4 * 4 + J)...);
 }
 
+// The number of leading items to move one at a time so that the vector stores start at an
+// address that is a multiple of Bytes (one lane vector): std::vector's large blocks from glibc
+// start 16 bytes past a 64-byte boundary, and with AVX-512 every store then splits a cache line
+// (the float point batch took 0.55 instead of 0.28 ns per point in cache). 0 when no item
+// boundary is aligned (an address that is not a multiple of gcd(sizeof(U), Bytes)).
+constexpr std::size_t gcd_of(std::size_t a, std::size_t b) { return b == 0 ? a : gcd_of(b, a % b); }
+template <class U, std::size_t Bytes>
+std::size_t items_to_alignment(const U* out, std::size_t n) {
+  constexpr std::size_t step = gcd_of(sizeof(U), Bytes);
+  const std::size_t off = reinterpret_cast<std::uintptr_t>(out) % Bytes;
+  if (off == 0 || off % step != 0) return 0;
+  std::size_t k = 0;
+  for (std::size_t o = off; o % Bytes != 0; o += sizeof(U)) ++k;
+  return k < n ? k : n;
+}
+
+// Runs block(src, dst), which moves B items with vector code, over n items: the items before the
+// first aligned output block and the items after the last whole block go through a zero-padded
+// block on the stack, so every item is computed by the same vector code and gets the same bits
+// wherever its array starts (and in place).
+template <std::size_t B, std::size_t Align, class U, class Block>
+RGA_ALWAYS_INLINE void run_blocks(const U* in, U* out, std::size_t n, const Block& block) {
+  const auto partial = [&](std::size_t i, std::size_t k) {
+    U src[B] = {}, dst[B];
+    for (std::size_t j = 0; j < k; ++j) src[j] = in[i + j];
+    block(src, dst);
+    for (std::size_t j = 0; j < k; ++j) out[i + j] = dst[j];
+  };
+  std::size_t i = items_to_alignment<U, Align>(out, n);
+  if (i > 0) partial(0, i);
+  for (; i + B <= n; i += B) block(in + i, out + i);
+  if (i < n) partial(i, n - i);
+}
+
 template <class Map, class U>
 void run_quads(const Map& f, const U* in, U* out, std::size_t n) {
   using T = scalar_of<U>;
@@ -308,16 +343,13 @@ void run_quads(const Map& f, const U* in, U* out, std::size_t n) {
     for (std::size_t l = r; l < W; l += 4) col[j][l] = f.m[c];
   }
   constexpr auto lanes = std::make_index_sequence<W>{};
-  std::size_t i = 0;
-  for (; i + W / 4 <= n; i += W / 4) {
+  run_blocks<W / 4, sizeof(V)>(in, out, n, [&](const U* src, U* dst) RGA_ALWAYS_INLINE_LAMBDA {
     V v;
-    __builtin_memcpy(&v, static_cast<const void*>(in + i), sizeof v);
+    __builtin_memcpy(&v, static_cast<const void*>(src), sizeof v);
     const V r = col[0] * spread<V, 0>(v, lanes) + col[1] * spread<V, 1>(v, lanes) + col[2] * spread<V, 2>(v, lanes) +
                 col[3] * spread<V, 3>(v, lanes);
-    __builtin_memcpy(static_cast<void*>(out + i), &r, sizeof r);
-  }
-  constexpr auto slots = std::make_index_sequence<4>{};
-  for (; i < n; ++i) items_step<Map, T>(f.m, in + i, out + i, slots);
+    __builtin_memcpy(static_cast<void*>(dst), &r, sizeof r);
+  });
 }
 #endif
 
@@ -430,19 +462,18 @@ RGA_ALWAYS_INLINE std::array<V, 6> scatter_six_by_four(const std::array<V, 6>& m
 }
 
 template <class Map, class U, std::size_t... K>
-void run_packed(const Map& f, const U* in, U* out, std::size_t n, std::index_sequence<K...> slots) {
+void run_packed(const Map& f, const U* in, U* out, std::size_t n, std::index_sequence<K...>) {
   using T = scalar_of<U>;
   using V = lanes_t<T>;
   using layout = named_layout<U>;
   constexpr std::size_t N = sizeof...(K), W = lane_traits<T>::size;
   static_assert(N >= 2);
-  constexpr auto rest = std::make_index_sequence<N - 2>{};  // sources after the first two
+  [[maybe_unused]] constexpr auto rest = std::make_index_sequence<N - 2>{};  // sources after the first two
   std::array<V, Map::cells> lanes;
   for (std::size_t c = 0; c < Map::cells; ++c) lanes[c] = broadcast<V>(f.m[c]);
-  std::size_t i = 0;
-  for (; i + W <= n; i += W) {
+  run_blocks<W, sizeof(V)>(in, out, n, [&](const U* src, U* dst) RGA_ALWAYS_INLINE_LAMBDA {
     std::array<V, N> raw;
-    __builtin_memcpy(static_cast<void*>(raw.data()), static_cast<const void*>(in + i), sizeof raw);
+    __builtin_memcpy(static_cast<void*>(raw.data()), static_cast<const void*>(src), sizeof raw);
     // members (declaration order = memory order) -> slots (basis order) and back
     std::array<V, N> by_member;
     if constexpr (N == 6 && W == 4)
@@ -458,9 +489,8 @@ void run_packed(const Map& f, const U* in, U* out, std::size_t n, std::index_seq
       back = scatter_six_by_four(result_member);
     else
       back = {scatter_raw<V, N, W, K>(result_member, rest)...};
-    __builtin_memcpy(static_cast<void*>(out + i), static_cast<const void*>(back.data()), sizeof back);
-  }
-  for (; i < n; ++i) items_step<Map, T>(f.m, in + i, out + i, slots);
+    __builtin_memcpy(static_cast<void*>(dst), static_cast<const void*>(back.data()), sizeof back);
+  });
 }
 
 template <class X, class U>
