@@ -369,15 +369,18 @@ constexpr bool is_packed() {
 
 // Lane L of u[K] is scalar N L + K: source vector (N L + K) / W, lane (N L + K) % W. The first
 // step combines raw vectors 0 and 1, each later one merges raw vector R into the lanes it holds.
-template <std::size_t N, std::size_t W, std::size_t K, std::size_t L>
-constexpr std::size_t member_source = (N * L + K) / W;
-template <std::size_t N, std::size_t W, std::size_t K, std::size_t L>
-constexpr std::size_t member_lane = (N * L + K) % W;
-// Lane J of raw output vector R is member (R W + J) % N of item (R W + J) / N.
-template <std::size_t N, std::size_t W, std::size_t R, std::size_t J>
-constexpr std::size_t raw_member = (R * W + J) % N;
-template <std::size_t N, std::size_t W, std::size_t R, std::size_t J>
-constexpr std::size_t raw_item = (R * W + J) / N;
+// With G > 1 the same is done on groups of G adjacent scalars (members and lanes): member K is
+// then the group of scalars G K .. G K + G - 1 of an item of N groups, and a vector has W / G
+// group lanes (G = 2 gathers pairs of line members, below).
+template <std::size_t N, std::size_t W, std::size_t K, std::size_t L, std::size_t G = 1>
+constexpr std::size_t member_source = (N * (L / G) + K) / (W / G);
+template <std::size_t N, std::size_t W, std::size_t K, std::size_t L, std::size_t G = 1>
+constexpr std::size_t member_lane = (N * (L / G) + K) % (W / G) * G + L % G;
+// Lane J of raw output vector R is member (R W + J) % N of item (R W + J) / N (in groups).
+template <std::size_t N, std::size_t W, std::size_t R, std::size_t J, std::size_t G = 1>
+constexpr std::size_t raw_member = (R * (W / G) + J / G) % N;
+template <std::size_t N, std::size_t W, std::size_t R, std::size_t J, std::size_t G = 1>
+constexpr std::size_t raw_item = (R * (W / G) + J / G) / N * G + J % G;
 
 // GCC 12 miscompiles some one-source shuffles of 8 doubles with AVX-512
 // (__builtin_shufflevector(v, v, 0, 1, 7, 3, 4, 5, 6, 7) becomes an in-lane vpermilpd), and it
@@ -391,74 +394,90 @@ RGA_ALWAYS_INLINE void keep_shuffle([[maybe_unused]] V& v) {
 #endif
 }
 
-template <class V, std::size_t N, std::size_t W, std::size_t K, std::size_t... L>
+template <class V, std::size_t N, std::size_t W, std::size_t K, std::size_t G, std::size_t... L>
 RGA_ALWAYS_INLINE V gather_first(const V& raw0, const V& raw1, std::index_sequence<L...>) {
   return __builtin_shufflevector(
       raw0, raw1,
-      (member_source<N, W, K, L> == 0   ? member_lane<N, W, K, L>
-       : member_source<N, W, K, L> == 1 ? W + member_lane<N, W, K, L>
-                                        : 0)...);
+      (member_source<N, W, K, L, G> == 0   ? member_lane<N, W, K, L, G>
+       : member_source<N, W, K, L, G> == 1 ? W + member_lane<N, W, K, L, G>
+                                           : 0)...);
 }
-template <class V, std::size_t N, std::size_t W, std::size_t K, std::size_t R, std::size_t... L>
+template <class V, std::size_t N, std::size_t W, std::size_t K, std::size_t G, std::size_t R, std::size_t... L>
 RGA_ALWAYS_INLINE V gather_more(const V& acc, const V& raw, std::index_sequence<L...>) {
-  return __builtin_shufflevector(acc, raw, (member_source<N, W, K, L> == R ? W + member_lane<N, W, K, L> : L)...);
+  return __builtin_shufflevector(acc, raw, (member_source<N, W, K, L, G> == R ? W + member_lane<N, W, K, L, G> : L)...);
 }
-template <class V, std::size_t N, std::size_t W, std::size_t K, std::size_t... R>
-RGA_ALWAYS_INLINE V gather_member(const std::array<V, N>& raw, std::index_sequence<R...>) {
+template <class V, std::size_t N, std::size_t W, std::size_t K, std::size_t G, std::size_t... R>
+RGA_ALWAYS_INLINE V gather_member(const V* raw, std::index_sequence<R...>) {
   constexpr auto lanes = std::make_index_sequence<W>{};
-  V acc = gather_first<V, N, W, K>(raw[0], raw[1], lanes);
+  V acc = gather_first<V, N, W, K, G>(raw[0], raw[1], lanes);
   keep_shuffle(acc);
-  ((acc = gather_more<V, N, W, K, R + 2>(acc, raw[R + 2], lanes), keep_shuffle(acc)), ...);
+  ((acc = gather_more<V, N, W, K, G, R + 2>(acc, raw[R + 2], lanes), keep_shuffle(acc)), ...);
   return acc;
 }
 
-template <class V, std::size_t N, std::size_t W, std::size_t R, std::size_t... J>
+template <class V, std::size_t N, std::size_t W, std::size_t R, std::size_t G, std::size_t... J>
 RGA_ALWAYS_INLINE V scatter_first(const V& m0, const V& m1, std::index_sequence<J...>) {
   return __builtin_shufflevector(m0, m1,
-                                 (raw_member<N, W, R, J> == 0   ? raw_item<N, W, R, J>
-                                  : raw_member<N, W, R, J> == 1 ? W + raw_item<N, W, R, J>
-                                                                : 0)...);
+                                 (raw_member<N, W, R, J, G> == 0   ? raw_item<N, W, R, J, G>
+                                  : raw_member<N, W, R, J, G> == 1 ? W + raw_item<N, W, R, J, G>
+                                                                   : 0)...);
 }
-template <class V, std::size_t N, std::size_t W, std::size_t R, std::size_t K, std::size_t... J>
+template <class V, std::size_t N, std::size_t W, std::size_t R, std::size_t G, std::size_t K, std::size_t... J>
 RGA_ALWAYS_INLINE V scatter_more(const V& acc, const V& member, std::index_sequence<J...>) {
-  return __builtin_shufflevector(acc, member, (raw_member<N, W, R, J> == K ? W + raw_item<N, W, R, J> : J)...);
+  return __builtin_shufflevector(acc, member, (raw_member<N, W, R, J, G> == K ? W + raw_item<N, W, R, J, G> : J)...);
 }
-template <class V, std::size_t N, std::size_t W, std::size_t R, std::size_t... K>
-RGA_ALWAYS_INLINE V scatter_raw(const std::array<V, N>& members, std::index_sequence<K...>) {
+template <class V, std::size_t N, std::size_t W, std::size_t R, std::size_t G, std::size_t... K>
+RGA_ALWAYS_INLINE V scatter_raw(const V* members, std::index_sequence<K...>) {
   constexpr auto lanes = std::make_index_sequence<W>{};
-  V acc = scatter_first<V, N, W, R>(members[0], members[1], lanes);
+  V acc = scatter_first<V, N, W, R, G>(members[0], members[1], lanes);
   keep_shuffle(acc);
-  ((acc = scatter_more<V, N, W, R, K + 2>(acc, members[K + 2], lanes), keep_shuffle(acc)), ...);
+  ((acc = scatter_more<V, N, W, R, G, K + 2>(acc, members[K + 2], lanes), keep_shuffle(acc)), ...);
   return acc;
 }
 
-// Six-scalar items (lines) on four lanes (SSE floats, AVX doubles), by pairs of members: four
-// items are six raw vectors; first each pair of members (2p, 2p + 1) of items 0, 1 and of items 2,
-// 3 is gathered into one vector (two lanes from each of two raw vectors: one shufps), then split
-// into the two member vectors (one more each). 12 shuffles per four items each way, each of a
-// form SSE2 has one instruction for (shufps, unpcklps, unpckhps); the general chain above takes
-// 18 steps that mostly are not. Float lines at -O2: 3.3 -> 2.0 ns per line in cache (bench
-// line/batch_aos/float/4096).
-template <class V>
-RGA_ALWAYS_INLINE std::array<V, 6> gather_six_by_four(const std::array<V, 6>& r) {
-  const V t[3] = {__builtin_shufflevector(r[0], r[1], 0, 1, 6, 7), __builtin_shufflevector(r[0], r[2], 2, 3, 4, 5),
-                  __builtin_shufflevector(r[1], r[2], 0, 1, 6, 7)};  // items 0, 1
-  const V u[3] = {__builtin_shufflevector(r[3], r[4], 0, 1, 6, 7), __builtin_shufflevector(r[3], r[5], 2, 3, 4, 5),
-                  __builtin_shufflevector(r[4], r[5], 0, 1, 6, 7)};  // items 2, 3
-  return {__builtin_shufflevector(t[0], u[0], 0, 2, 4, 6), __builtin_shufflevector(t[0], u[0], 1, 3, 5, 7),
-          __builtin_shufflevector(t[1], u[1], 0, 2, 4, 6), __builtin_shufflevector(t[1], u[1], 1, 3, 5, 7),
-          __builtin_shufflevector(t[2], u[2], 0, 2, 4, 6), __builtin_shufflevector(t[2], u[2], 1, 3, 5, 7)};
+// Items of an even number N = 2M of scalars (lines: M = 3), by pairs of members. The W items of
+// one step are N raw vectors; the first W / 2 items are raw vectors 0 .. M - 1, the others
+// M .. N - 1. Each half is gathered as items of M pairs (G = 2: member pair p on W / 2 pair lanes),
+// then the two halves' pair p is split into members 2p and 2p + 1 (one shuffle each): for lines
+// with W = 16 (AVX-512 floats) 18 shuffles each way instead of 30, with W = 4 (SSE floats, AVX
+// doubles) 12 shuffles of the forms SSE2 has single instructions for (shufps, unpcklps,
+// unpckhps) instead of 18 steps that mostly are not. Measured in cache (bench
+// line/batch_aos/…/4096): float lines at -O2 3.3 -> 2.0-2.5 ns; with AVX-512 double lines 2.65
+// -> 2.0-2.4 ns, float lines unchanged at 1.2 ns (the shuffles were not what bounds them).
+template <class V, std::size_t W, std::size_t Odd, std::size_t... L>
+RGA_ALWAYS_INLINE V split_pairs(const V& low, const V& high, std::index_sequence<L...>) {
+  // lane L: item L's member 2p + Odd, from the low half's pair vector (L < W / 2) or the high one's
+  return __builtin_shufflevector(low, high, (L < W / 2 ? 2 * L + Odd : W + 2 * (L - W / 2) + Odd)...);
 }
-template <class V>
-RGA_ALWAYS_INLINE std::array<V, 6> scatter_six_by_four(const std::array<V, 6>& m) {
-  V t[3], u[3];  // t[p]: members 2p, 2p + 1 of items 0 and 1; u[p]: of items 2 and 3
-  for (std::size_t p = 0; p < 3; ++p) {
-    t[p] = __builtin_shufflevector(m[2 * p], m[2 * p + 1], 0, 4, 1, 5);
-    u[p] = __builtin_shufflevector(m[2 * p], m[2 * p + 1], 2, 6, 3, 7);
-  }
-  return {__builtin_shufflevector(t[0], t[1], 0, 1, 4, 5), __builtin_shufflevector(t[2], t[0], 0, 1, 6, 7),
-          __builtin_shufflevector(t[1], t[2], 2, 3, 6, 7), __builtin_shufflevector(u[0], u[1], 0, 1, 4, 5),
-          __builtin_shufflevector(u[2], u[0], 0, 1, 6, 7), __builtin_shufflevector(u[1], u[2], 2, 3, 6, 7)};
+template <class V, std::size_t W, std::size_t Half, std::size_t... L>
+RGA_ALWAYS_INLINE V join_pairs(const V& even, const V& odd, std::index_sequence<L...>) {
+  // lane L: member 2p (L even) or 2p + 1 (L odd) of item Half W / 2 + L / 2
+  return __builtin_shufflevector(even, odd, (L % 2 == 0 ? Half * W / 2 + L / 2 : W + Half * W / 2 + L / 2)...);
+}
+template <class V, std::size_t N, std::size_t W, std::size_t... P>
+RGA_ALWAYS_INLINE std::array<V, N> gather_by_pairs(const std::array<V, N>& raw, std::index_sequence<P...>) {
+  constexpr std::size_t M = N / 2;
+  constexpr auto rest = std::make_index_sequence<M - 2>{};
+  constexpr auto lanes = std::make_index_sequence<W>{};
+  const V low[M] = {gather_member<V, M, W, P, 2>(raw.data(), rest)...};
+  const V high[M] = {gather_member<V, M, W, P, 2>(raw.data() + M, rest)...};
+  std::array<V, N> m;
+  ((m[2 * P] = split_pairs<V, W, 0>(low[P], high[P], lanes), keep_shuffle(m[2 * P]),
+    m[2 * P + 1] = split_pairs<V, W, 1>(low[P], high[P], lanes), keep_shuffle(m[2 * P + 1])),
+   ...);
+  return m;
+}
+template <class V, std::size_t N, std::size_t W, std::size_t... P>
+RGA_ALWAYS_INLINE std::array<V, N> scatter_by_pairs(const std::array<V, N>& m, std::index_sequence<P...>) {
+  constexpr std::size_t M = N / 2;
+  constexpr auto rest = std::make_index_sequence<M - 2>{};
+  constexpr auto lanes = std::make_index_sequence<W>{};
+  V low[M] = {join_pairs<V, W, 0>(m[2 * P], m[2 * P + 1], lanes)...};
+  V high[M] = {join_pairs<V, W, 1>(m[2 * P], m[2 * P + 1], lanes)...};
+  ((keep_shuffle(low[P]), keep_shuffle(high[P])), ...);
+  std::array<V, N> raw;
+  ((raw[P] = scatter_raw<V, M, W, P, 2>(low, rest), raw[M + P] = scatter_raw<V, M, W, P, 2>(high, rest)), ...);
+  return raw;
 }
 
 template <class Map, class U, std::size_t... K>
@@ -469,6 +488,8 @@ void run_packed(const Map& f, const U* in, U* out, std::size_t n, std::index_seq
   constexpr std::size_t N = sizeof...(K), W = lane_traits<T>::size;
   static_assert(N >= 2);
   [[maybe_unused]] constexpr auto rest = std::make_index_sequence<N - 2>{};  // sources after the first two
+  // by member pairs when the halves hold at least two pairs each (lines: N = 6)
+  constexpr bool by_pairs = N % 2 == 0 && N / 2 >= 2 && W >= 2;
   std::array<V, Map::cells> lanes;
   for (std::size_t c = 0; c < Map::cells; ++c) lanes[c] = broadcast<V>(f.m[c]);
   run_blocks<W, sizeof(V)>(in, out, n, [&](const U* src, U* dst) RGA_ALWAYS_INLINE_LAMBDA {
@@ -476,19 +497,19 @@ void run_packed(const Map& f, const U* in, U* out, std::size_t n, std::index_seq
     __builtin_memcpy(static_cast<void*>(raw.data()), static_cast<const void*>(src), sizeof raw);
     // members (declaration order = memory order) -> slots (basis order) and back
     std::array<V, N> by_member;
-    if constexpr (N == 6 && W == 4)
-      by_member = gather_six_by_four(raw);
+    if constexpr (by_pairs)
+      by_member = gather_by_pairs<V, N, W>(raw, std::make_index_sequence<N / 2>{});
     else
-      by_member = {gather_member<V, N, W, K>(raw, rest)...};
+      by_member = {gather_member<V, N, W, K, 1>(raw.data(), rest)...};
     const std::array<V, N> u{by_member[layout::member_of_slot[K]]...};
     const auto r = Map::apply(lanes, u);
     std::array<V, N> result_member;
     ((result_member[layout::member_of_slot[K]] = r[K]), ...);
     std::array<V, N> back;
-    if constexpr (N == 6 && W == 4)
-      back = scatter_six_by_four(result_member);
+    if constexpr (by_pairs)
+      back = scatter_by_pairs<V, N, W>(result_member, std::make_index_sequence<N / 2>{});
     else
-      back = {scatter_raw<V, N, W, K>(result_member, rest)...};
+      back = {scatter_raw<V, N, W, K, 1>(result_member.data(), rest)...};
     __builtin_memcpy(static_cast<void*>(dst), static_cast<const void*>(back.data()), sizeof back);
   });
 }
