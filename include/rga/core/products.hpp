@@ -174,12 +174,12 @@ constexpr void accumulate(T& acc, const X& x) {
   }
 }
 
-// Above this many terms a kernel expands its terms in a braced list (evaluated in order, as the
-// comma fold): g++ 12 takes time quadratic in the length of a comma fold expression (1024 terms,
-// a dense product in 5 dimensions, cost 15 times what a braced list does), and clang 14 nests a
-// fold one bracket per term (its default limit, 256, is a dense product of rigid3). Short
-// kernels (every named-type product) keep the fold, which compiles a little faster at -O2.
-inline constexpr std::size_t large_kernel = 128;
+// A kernel expands its terms in a braced list, which evaluates them in order like a comma fold
+// but without a fold's costs: g++ 12 takes time quadratic in the length of a comma fold (1024
+// terms, a dense product in 5 dimensions, cost 15 times what the list does) and clang 14 nests a
+// fold one bracket per term (its limit, 256, is a dense product of rigid3). The leading `true`
+// keeps the list non-empty for a product that is identically zero. (every_product.cpp compiles
+// no slower than with a fold for short kernels: 2.36 against 2.41 s of g++ CPU, best of 5.)
 
 // The index sequence over a plan's terms.
 template <class Op, shape_t Keep, class A, class B>
@@ -202,17 +202,11 @@ constexpr auto binary_product(const A& a, const B& b, std::index_sequence<K...>)
   std::array<T, Plan::size> r;  // every slot is assigned by its first term
   T* const rp = r.data();
   (void)pa, (void)pb, (void)rp;
-  if constexpr (sizeof...(K) <= large_kernel) {
-    (accumulate<T, Plan::data.terms[K].coef, Plan::data.terms[K].first>(
-         rp[Plan::data.terms[K].slot], *pa.p[Plan::data.terms[K].sa], *pb.p[Plan::data.terms[K].sb]),
-     ...);
-  } else {
-    const bool in_order[] = {(accumulate<T, Plan::data.terms[K].coef, Plan::data.terms[K].first>(
-                                  rp[Plan::data.terms[K].slot], *pa.p[Plan::data.terms[K].sa],
-                                  *pb.p[Plan::data.terms[K].sb]),
-                              true)...};
-    (void)in_order;
-  }
+  const bool in_order[] = {true, (accumulate<T, Plan::data.terms[K].coef, Plan::data.terms[K].first>(
+                                rp[Plan::data.terms[K].slot], *pa.p[Plan::data.terms[K].sa],
+                                *pb.p[Plan::data.terms[K].sb]),
+                            true)...};
+  (void)in_order;
   return make_result<Alg, T, Plan::shape>(r);
 }
 
@@ -225,16 +219,10 @@ constexpr auto unary_product(const A& a, std::index_sequence<K...>) {
   std::array<T, Plan::size> r;  // every slot is assigned by its first term
   T* const rp = r.data();
   (void)pa, (void)rp;
-  if constexpr (sizeof...(K) <= large_kernel) {
-    (accumulate<T, Plan::data.terms[K].coef, Plan::data.terms[K].first>(rp[Plan::data.terms[K].slot],
-                                                                        *pa.p[Plan::data.terms[K].sa]),
-     ...);
-  } else {
-    const bool in_order[] = {(accumulate<T, Plan::data.terms[K].coef, Plan::data.terms[K].first>(
-                                  rp[Plan::data.terms[K].slot], *pa.p[Plan::data.terms[K].sa]),
-                              true)...};
-    (void)in_order;
-  }
+  const bool in_order[] = {true, (accumulate<T, Plan::data.terms[K].coef, Plan::data.terms[K].first>(
+                                rp[Plan::data.terms[K].slot], *pa.p[Plan::data.terms[K].sa]),
+                            true)...};
+  (void)in_order;
   return make_result<Alg, T, Plan::shape>(r);
 }
 
@@ -259,6 +247,9 @@ constexpr auto apply_unary(const A& a) {
 template <class Op, value A, value B>
 inline constexpr shape_t product_shape = detail::binary_plan<algebra_of<A>, Op, shape_of<A>, shape_of<B>>::shape;
 
+// The named products and maps call the kernels directly rather than through apply_binary /
+// apply_unary: one function fewer per kernel, 5 % of every_product.cpp's compile time (2.31
+// against 2.43 s of g++ CPU, best of 5).
 template <value A, value B>
 constexpr auto wedge(const A& a, const B& b) {
   check_same_algebra<A, B>();
