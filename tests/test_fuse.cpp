@@ -24,12 +24,16 @@
 #include <utility>
 
 #include "support/counting.hpp"
+#include "support/random_values.hpp"
 
 namespace {
 
+using rga_test::count_of;
 using rga_test::count_scope;
 using rga_test::counted;
+using rga_test::counted_copy;
 using rga_test::op_counts;
+using rga_test::random_value;
 
 template <std::size_t N>
 using indices = std::array<std::size_t, N>;
@@ -119,38 +123,6 @@ constexpr auto eager_double_sandwich(const Q& q, const R& r, const P& p) {
   return rga::geometric_antiproduct(qrpr, rga::antireverse(q));
 }
 
-// ---- inputs -------------------------------------------------------------------------------
-// Every slot of a named type (or multivector) drawn at random: general, non-unit values, so
-// nothing cancels by accident of a constraint.
-template <class N, class Gen>
-N random_value(Gen& gen) {
-  using T = rga::scalar_of<N>;
-  N x{};
-  constexpr std::size_t n = rga::blade_indices<N>().size();
-  [&]<std::size_t... K>(std::index_sequence<K...>) {
-    if constexpr (std::is_integral_v<T>) {
-      std::uniform_int_distribution<int> d(-9, 9);
-      ((rga::set_slot<K>(x) = T(d(gen))), ...);
-    } else {
-      std::uniform_real_distribution<double> d(-2.0, 2.0);
-      ((rga::set_slot<K>(x) = T(d(gen))), ...);
-    }
-  }(std::make_index_sequence<n>{});
-  return x;
-}
-
-// The same value on the counting scalar, slot by slot (no arithmetic).
-template <class N>
-auto counted_copy(const N& x) {
-  using C = rga::result_type_t<rga::algebra_of<N>, counted, rga::shape_of<N>>;
-  C c{};
-  constexpr std::size_t n = rga::blade_indices<N>().size();
-  [&]<std::size_t... K>(std::index_sequence<K...>) {
-    ((rga::set_slot<K>(c) = counted(static_cast<double>(rga::get_slot<K>(x)))), ...);
-  }(std::make_index_sequence<n>{});
-  return c;
-}
-
 double plain(double x) { return x; }
 double plain(const counted& x) { return x.value; }
 
@@ -178,14 +150,6 @@ bool same_exact(const A& a, const B& b) {
 
 constexpr double tol = 1e-12;
 constexpr int trials = 25;
-
-template <class F>
-op_counts count_of(F f) {
-  count_scope scope;
-  const auto r = f();
-  static_cast<void>(r);
-  return scope.counts();
-}
 
 }  // namespace
 
@@ -386,29 +350,9 @@ TEST_CASE("fuse equals the eager chain on random double inputs", "[fuse][values]
 // code generation): a fixed-seed LCG draws every slot from -9 … 9; one static_assert per kernel
 // keeps each constant evaluation small.
 namespace {
-struct lcg {
-  std::uint64_t state;
-  constexpr long long next() {
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    return static_cast<long long>((state >> 33) % 19) - 9;
-  }
-};
-template <class N>
-constexpr N draw(lcg& g) {
-  N x{};
-  [&]<std::size_t... K>(std::index_sequence<K...>) {
-    ((rga::set_slot<K>(x) = rga::scalar_of<N>(g.next())), ...);
-  }(std::make_index_sequence<rga::blade_indices<N>().size()>{});
-  return x;
-}
-// F(g) draws its inputs from g and compares; true when every trial agrees.
-template <class F>
-constexpr bool on_random_integers(std::uint64_t seed, F f) {
-  lcg g{seed};
-  for (int i = 0; i < 8; ++i)
-    if (!f(g)) return false;
-  return true;
-}
+using rga_test::draw;
+using rga_test::lcg;
+using rga_test::on_random_integers;
 using I = long long;
 template <template <class> class N>
 using ll = N<I>;

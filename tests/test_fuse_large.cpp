@@ -19,12 +19,16 @@
 #include <utility>
 
 #include "support/counting.hpp"
+#include "support/random_values.hpp"
 
 namespace {
 
+using rga_test::count_of;
 using rga_test::count_scope;
 using rga_test::counted;
+using rga_test::counted_copy;
 using rga_test::op_counts;
+using rga_test::random_value;
 
 // ---- the kernels and their eager references -----------------------------------------------
 // Two motors composed, applied to a point: A ⟇ B ⟇ p ⟇ B̰ ⟇ Ã (degree 5 in the motors' slots
@@ -69,25 +73,6 @@ constexpr auto eager_sandwich_join(const Q& q, const P& a, const G& g) {
   return rga::wedge(x, y);
 }
 
-// ---- inputs ---------------------------------------------------------------------------------
-template <class N, class Gen>
-N random_value(Gen& gen) {
-  N x{};
-  std::uniform_real_distribution<double> d(-2.0, 2.0);
-  [&]<std::size_t... K>(std::index_sequence<K...>) {
-    ((rga::set_slot<K>(x) = rga::scalar_of<N>(d(gen))), ...);
-  }(std::make_index_sequence<rga::blade_indices<N>().size()>{});
-  return x;
-}
-template <class N>
-auto counted_copy(const N& x) {
-  using C = rga::result_type_t<rga::algebra_of<N>, counted, rga::shape_of<N>>;
-  C c{};
-  [&]<std::size_t... K>(std::index_sequence<K...>) {
-    ((rga::set_slot<K>(c) = counted(static_cast<double>(rga::get_slot<K>(x)))), ...);
-  }(std::make_index_sequence<rga::blade_indices<N>().size()>{});
-  return c;
-}
 double plain(double x) { return x; }
 
 // Same blades, same coefficients to a relative tolerance. The kernels' results hold fewer blades
@@ -101,14 +86,6 @@ bool same_dense(const A& a, const B& b, double tol) {
   for (std::size_t i = 0; i < x.size(); ++i)
     if (std::abs(plain(x[i]) - plain(y[i])) > tol * scale) return false;
   return true;
-}
-
-template <class F>
-op_counts count_of(F f) {
-  count_scope scope;
-  const auto r = f();
-  static_cast<void>(r);
-  return scope.counts();
 }
 
 constexpr double tol = 1e-12;
@@ -183,43 +160,24 @@ static_assert(rga::fused_shape<decltype([](auto A, auto B, auto C, auto p) { ret
 
 // ---- exactly, on random integers, in constant evaluation ---------------------------------------
 namespace {
-struct lcg {
-  std::uint64_t state;
-  constexpr long long next() {
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    return static_cast<long long>((state >> 33) % 19) - 9;
-  }
-};
-template <class N>
-constexpr N draw(lcg& g) {
-  N x{};
-  [&]<std::size_t... K>(std::index_sequence<K...>) {
-    ((rga::set_slot<K>(x) = rga::scalar_of<N>(g.next())), ...);
-  }(std::make_index_sequence<rga::blade_indices<N>().size()>{});
-  return x;
-}
-template <class F>
-constexpr bool on_random_integers(std::uint64_t seed, F f) {
-  lcg g{seed};
-  for (int i = 0; i < 4; ++i)
-    if (!f(g)) return false;
-  return true;
-}
+using rga_test::draw;
+using rga_test::lcg;
+using rga_test::on_random_integers;
 using I = long long;
 
-static_assert(on_random_integers(31, [](lcg& g) {
+static_assert(on_random_integers<4>(31, [](lcg& g) {
   const auto a = draw<rga::motor<I>>(g);
   const auto b = draw<rga::motor<I>>(g);
   const auto p = draw<rga::point<I>>(g);
   return composed_sandwich(a, b, p) == eager_composed(a, b, p);
 }));
-static_assert(on_random_integers(33, [](lcg& g) {
+static_assert(on_random_integers<4>(33, [](lcg& g) {
   const auto q = draw<rga::motor<I>>(g);
   const auto a = draw<rga::point<I>>(g);
   const auto x = draw<rga::plane<I>>(g);
   return sandwich_join(q, a, x) == eager_sandwich_join(q, a, x);
 }));
-static_assert(on_random_integers(32, [](lcg& g) {
+static_assert(on_random_integers<4>(32, [](lcg& g) {
   const auto a = draw<rga::point<I>>(g), b = draw<rga::point<I>>(g), c = draw<rga::point<I>>(g);
   const auto d = draw<rga::point<I>>(g);
   const auto x = draw<rga::plane<I>>(g), y = draw<rga::plane<I>>(g);

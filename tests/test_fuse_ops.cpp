@@ -23,12 +23,16 @@
 #include <utility>
 
 #include "support/counting.hpp"
+#include "support/random_values.hpp"
 
 namespace {
 
+using rga_test::count_of;
 using rga_test::count_scope;
 using rga_test::counted;
+using rga_test::counted_copy;
 using rga_test::op_counts;
+using rga_test::random_value;
 
 constexpr auto fused_project = rga::fuse([](auto a, auto b) { return b & (a ^ rga::weight_dual(b)); });
 constexpr auto fused_central_project = rga::fuse([](auto a, auto b) { return b & (a ^ rga::bulk_dual(b)); });
@@ -38,15 +42,6 @@ constexpr auto fused_antisupport = rga::fuse([](auto a) { return a ^ (rga::e321 
 constexpr auto fused_dot = rga::fuse([](auto a) { return rga::dot(a, a); });
 constexpr auto fused_antidot = rga::fuse([](auto a) { return rga::antidot(a, a); });
 
-template <class N, class Gen>
-N random_value(Gen& gen) {
-  N x{};
-  std::uniform_real_distribution<double> d(-2.0, 2.0);
-  [&]<std::size_t... K>(std::index_sequence<K...>) {
-    ((rga::set_slot<K>(x) = rga::scalar_of<N>(d(gen))), ...);
-  }(std::make_index_sequence<rga::blade_indices<N>().size()>{});
-  return x;
-}
 double plain(const counted& x) { return x.value; }
 template <class A, class B>
 bool same_dense(const A& a, const B& b) {
@@ -57,13 +52,6 @@ bool same_dense(const A& a, const B& b) {
     if (std::abs(u - v) > 1e-12 * (1.0 + std::max(std::abs(u), std::abs(v)))) return false;
   }
   return true;
-}
-template <class F>
-op_counts count_of(F f) {
-  count_scope scope;
-  const auto r = f();
-  static_cast<void>(r);
-  return scope.counts();
 }
 
 }  // namespace

@@ -21,43 +21,19 @@
 #include <utility>
 
 #include "support/counting.hpp"
+#include "support/random_values.hpp"
 
 namespace {
 
+using rga_test::count_of;
 using rga_test::count_scope;
 using rga_test::counted;
+using rga_test::counted_copy;
 using rga_test::op_counts;
+using rga_test::random_value;
 
 template <std::size_t N>
 using indices = std::array<std::size_t, N>;
-
-// Every slot drawn at random (general, non-unit values).
-template <class N, class Gen>
-N random_value(Gen& gen) {
-  using T = rga::scalar_of<N>;
-  N x{};
-  [&]<std::size_t... K>(std::index_sequence<K...>) {
-    if constexpr (std::is_integral_v<T>) {
-      std::uniform_int_distribution<int> d(-9, 9);
-      ((rga::set_slot<K>(x) = T(d(gen))), ...);
-    } else {
-      std::uniform_real_distribution<double> d(-2.0, 2.0);
-      ((rga::set_slot<K>(x) = T(d(gen))), ...);
-    }
-  }(std::make_index_sequence<rga::blade_indices<N>().size()>{});
-  return x;
-}
-
-// The same value on the counting scalar, slot by slot (no arithmetic).
-template <class N>
-auto counted_copy(const N& x) {
-  using C = rga::result_type_t<rga::algebra_of<N>, counted, rga::shape_of<N>>;
-  C c{};
-  [&]<std::size_t... K>(std::index_sequence<K...>) {
-    ((rga::set_slot<K>(c) = counted(static_cast<double>(rga::get_slot<K>(x)))), ...);
-  }(std::make_index_sequence<rga::blade_indices<N>().size()>{});
-  return c;
-}
 
 double plain(double x) { return x; }
 
@@ -74,14 +50,6 @@ bool near_dense(const A& a, const B& b, double tol = 1e-12) {
 template <class A, class B>
 bool same_dense(const A& a, const B& b) {
   return rga::to_dense(a) == rga::to_dense(b);
-}
-
-template <class F>
-op_counts count_of(F f) {
-  count_scope scope;
-  const auto r = f();
-  static_cast<void>(r);
-  return scope.counts();
 }
 
 // ---- every operation, with an expression in each operand position ----------------------------

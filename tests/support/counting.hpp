@@ -75,4 +75,13 @@ class count_scope {
   op_counts counts() const { return counted::counts; }
 };
 
+// The operations f() performs on the counting scalar (its result is computed, then dropped).
+template <class F>
+op_counts count_of(F f) {
+  count_scope scope;
+  const auto r = f();
+  static_cast<void>(r);
+  return scope.counts();
+}
+
 }  // namespace rga_test
