@@ -178,8 +178,9 @@ constexpr void accumulate(T& acc, const X& x) {
 // but without a fold's costs: g++ 12 takes time quadratic in the length of a comma fold (1024
 // terms, a dense product in 5 dimensions, cost 15 times what the list does) and clang 14 nests a
 // fold one bracket per term (its limit, 256, is a dense product of rigid3). The leading `true`
-// keeps the list non-empty for a product that is identically zero. (every_product.cpp compiles
-// no slower than with a fold for short kernels: 2.36 against 2.41 s of g++ CPU, best of 5.)
+// keeps the list non-empty for a product that is identically zero. (Against a fold for short
+// kernels, g++ CPU, best of 4-5 interleaved runs: every_product.cpp 2.36 against 2.41 s,
+// every_operation_every_type.cpp 5.61 against 5.52 s; within this machine's noise.)
 
 // The index sequence over a plan's terms.
 template <class Op, shape_t Keep, class A, class B>
