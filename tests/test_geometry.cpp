@@ -329,6 +329,9 @@ TEST_CASE("unitizing a zero-weight value is a precondition error", "[geometry][p
   const rga::line<double> at_infinity =
       rga::antiwedge(rga::plane<double>{1.0, 2.0, 2.0, 1.0}, rga::plane<double>{2.0, 4.0, 4.0, 7.0});
   REQUIRE_THROWS_AS(rga::unitize(at_infinity), rga::precondition_error);
+  // the exception is a std::exception whose what() names the precondition
+  REQUIRE_THROWS_WITH(rga::unitize(at_infinity), Catch::Contains("rga::unitize") && Catch::Contains("zero weight"));
+  REQUIRE_THROWS_AS(rga::unitize(at_infinity), std::exception);
   // and a finite value is fine
   REQUIRE_NOTHROW(rga::unitize(rga::point<double>{2.0, 4.0, 6.0, 2.0}));
   CHECK(rga::unitize(rga::point<double>{2.0, 4.0, 6.0, 2.0}) == rga::point<double>{1.0, 2.0, 3.0});

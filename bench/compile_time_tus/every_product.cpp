@@ -9,11 +9,20 @@ using namespace rga;
 using T = double;
 using named = std::tuple<point<T>, line<T>, plane<T>, motor<T>, flector<T>, magnitude<T>>;
 
+// Each result's stored coefficients summed, as in every_operation_every_type.cpp and in the
+// generated plain-C++ twin of this file (bench/plain_kernels.cpp), so that the harness costs the
+// same in both.
+template <class X>
+void sum_slots(double& s, const X& x) {
+  [&]<std::size_t... K>(std::index_sequence<K...>) { ((s += get_slot<K>(x)), ...); }(
+      std::make_index_sequence<shape_size(shape_of<X>)>{});
+}
+
 template <class A, class B>
 double all_products(const A& a, const B& b) {
   double s = 0;
   auto add = [&](const auto& x) {
-    for (double c : to_dense(x)) s += c;
+    sum_slots(s, x);
   };
   add(wedge(a, b));
   add(antiwedge(a, b));
@@ -28,7 +37,7 @@ template <class A>
 double all_unary(const A& a) {
   double s = 0;
   auto add = [&](const auto& x) {
-    for (double c : to_dense(x)) s += c;
+    sum_slots(s, x);
   };
   add(right_complement(a));
   add(left_complement(a));

@@ -6,12 +6,19 @@
 #pragma once
 
 #include <cassert>
-#include <stdexcept>
+#include <exception>
 
 namespace rga {
 
-struct precondition_error : std::domain_error {
-  using std::domain_error::domain_error;
+// A std::exception carrying the precondition's message (a string literal of static storage).
+// Not a std::domain_error: <stdexcept> brings <string>, a quarter of the umbrella header's
+// compile time (bench/compile_time), into every translation unit.
+struct precondition_error : std::exception {
+  explicit precondition_error(const char* what) noexcept : what_(what) {}
+  const char* what() const noexcept override { return what_; }
+
+ private:
+  const char* what_;
 };
 
 namespace detail {

@@ -14,8 +14,8 @@
 #include <array>
 #include <cstdint>
 #include <tuple>
-#include <vector>
 
+#include "../core/products.hpp"
 #include "expression.hpp"
 #include "polynomial.hpp"
 
@@ -37,14 +37,18 @@ struct reciprocal_of {
 inline void fused_expression_has_too_many_variables() {}
 
 // The variables of the groups traced so far: group g holds ids group_begin[g] … group_begin[g + 1] - 1.
+// (A buffer sized by the group count, which the plan knows: no <vector> in every TU.)
 struct trace_context {
-  std::vector<std::uint16_t> group_begin;
+  buffer<std::uint16_t> group_begin;  // groups + 1 entries; ids start at 1
+  std::size_t opened = 0;
+
+  constexpr explicit trace_context(std::size_t groups) : group_begin(groups + 1) { group_begin[0] = 1; }
 
   // Opens the next group with n variables; returns its first id.
   constexpr std::size_t open_group(std::size_t n) {
-    const std::size_t first = group_begin.back();
+    const std::size_t first = group_begin[opened];
     if (first + n > max_variables + 1) fused_expression_has_too_many_variables();
-    group_begin.push_back(static_cast<std::uint16_t>(first + n));
+    group_begin[++opened] = static_cast<std::uint16_t>(first + n);
     return first;
   }
 };
@@ -68,7 +72,7 @@ constexpr term_bound shape_bound() {
 // Variables first, …, first + size(S) - 1 on the blades of S.
 template <class Alg, shape_t S>
 constexpr poly_set variables_poly_set(std::size_t first) {
-  poly_set p{buffer<poly_term>(shape_size(S)), buffer<std::uint32_t>(blade_count<Alg> + 1)};
+  poly_set p{buffer<poly_term>(shape_size(S), uninitialized), buffer<std::uint32_t>(blade_count<Alg> + 1)};
   for (std::size_t k = 0, slot = 0; k < blade_count<Alg>; ++k) {
     if (has_blade(S, k)) p.terms[slot] = {variable_monomial(first + slot), 1}, ++slot;
     p.begin[k + 1] = static_cast<std::uint32_t>(slot);
@@ -110,11 +114,20 @@ struct expand<binary_node<Op, L, R>> {
   static constexpr std::size_t degree = expand<L>::degree + expand<R>::degree;
   static constexpr term_bound bound() {
     const term_bound l = expand<L>::bound(), r = expand<R>::bound();
-    const auto& table = Op::template table<algebra>;
+    const table_entry* const table = Op::template table<algebra>.data();
+    const shape_t* const rows = nonzero_rows<Op, algebra>.data();
+    shape_t rs = 0;
+    for (std::size_t b = 0; b < nb; ++b)
+      if (r[b] != 0) rs |= shape_t{1} << b;
     term_bound out{};
-    for (std::size_t a = 0; a < nb; ++a)
-      for (std::size_t b = 0; b < nb; ++b)
-        if (const auto e = table[a * nb + b]; e.coef != 0) out[e.index] = saturated(out[e.index] + saturated_product(l[a], r[b]));
+    for (std::size_t a = 0; a < nb; ++a) {
+      if (l[a] == 0) continue;
+      for (shape_t y = rows[a] & rs; y != 0; y &= y - 1) {
+        const std::size_t b = static_cast<std::size_t>(__builtin_ctzll(y));
+        const table_entry e = table[a * nb + b];
+        out[e.index] = saturated(out[e.index] + saturated_product(l[a], r[b]));
+      }
+    }
     return out;
   }
   static constexpr poly_set run(trace_context& ctx) {
@@ -123,17 +136,27 @@ struct expand<binary_node<Op, L, R>> {
     const table_entry* const table = Op::template table<algebra>.data();
     const poly_term *const lt = l.terms.data(), *const rt = r.terms.data();
     const std::uint32_t *const lb = l.begin.data(), *const rb = r.begin.data();
+    const shape_t* const rows = nonzero_rows<Op, algebra>.data();
+    // Only the blade pairs with terms on both sides and a non-zero product (the shapes' masks).
+    shape_t ls = 0, rs = 0;
+    for (std::size_t b = 0; b < nb; ++b) {
+      if (lb[b] != lb[b + 1]) ls |= shape_t{1} << b;
+      if (rb[b] != rb[b + 1]) rs |= shape_t{1} << b;
+    }
     std::size_t raw = 0;
-    for (std::size_t a = 0; a < nb; ++a)
-      if (lb[a] != lb[a + 1])
-        for (std::size_t b = 0; b < nb; ++b)
-          if (table[a * nb + b].coef != 0) raw += std::size_t(lb[a + 1] - lb[a]) * std::size_t(rb[b + 1] - rb[b]);
+    for (shape_t x = ls; x != 0; x &= x - 1) {
+      const std::size_t a = static_cast<std::size_t>(__builtin_ctzll(x));
+      for (shape_t y = rows[a] & rs; y != 0; y &= y - 1) {
+        const std::size_t b = static_cast<std::size_t>(__builtin_ctzll(y));
+        raw += std::size_t(lb[a + 1] - lb[a]) * std::size_t(rb[b + 1] - rb[b]);
+      }
+    }
     term_accumulator acc(raw);
-    for (std::size_t a = 0; a < nb; ++a) {
-      if (lb[a] == lb[a + 1]) continue;
-      for (std::size_t b = 0; b < nb; ++b) {
+    for (shape_t x = ls; x != 0; x &= x - 1) {
+      const std::size_t a = static_cast<std::size_t>(__builtin_ctzll(x));
+      for (shape_t y = rows[a] & rs; y != 0; y &= y - 1) {
+        const std::size_t b = static_cast<std::size_t>(__builtin_ctzll(y));
         const table_entry e = table[a * nb + b];
-        if (e.coef == 0 || rb[b] == rb[b + 1]) continue;
         for (std::uint32_t i = lb[a]; i < lb[a + 1]; ++i) {
           const monomial x = lt[i].key;
           const long long c = e.coef * lt[i].coef;

@@ -178,8 +178,7 @@ struct fuse_plan {
   // ---- (1) trace ----
   static constexpr trace_result<capacity, groups> trace() {
     constexpr std::array<shape_t, nargs> arg_shapes{S...};
-    trace_context ctx;
-    ctx.group_begin.push_back(1);
+    trace_context ctx(groups);
     for (std::size_t a = 0; a < nargs; ++a) ctx.open_group(shape_size(arg_shapes[a]));
     poly_set p = expand<tree>::run(ctx);
     sort_terms(p);
@@ -216,7 +215,12 @@ struct fuse_plan {
   static constexpr std::size_t linear_arg = find_linear();
 
   // ---- (2) emit ----
-  static constexpr std::size_t max_nodes = traced.count * (expand<tree>::degree == 0 ? 1 : expand<tree>::degree);
+  // A term's nodes are the prefixes of its monomial without the linear variable: at most its
+  // degree, less one with a linear argument. (The bound sizes the node arrays and hash table,
+  // which the constant evaluator fills element by element: an overestimate costs time.)
+  static constexpr std::size_t node_degree =
+      expand<tree>::degree - (linear_arg != no_linear && expand<tree>::degree > 0 ? 1 : 0);
+  static constexpr std::size_t max_nodes = traced.count * (node_degree == 0 ? 1 : node_degree);
   static constexpr std::size_t variable_count = traced.group_begin[groups] - 1;
   using emitted_tables = fuse_tables<max_nodes, traced.count, traced.count, variable_count, size>;
 
@@ -230,8 +234,8 @@ struct fuse_plan {
 
     constexpr explicit node_builder(emitted_tables& tables) : k(tables) {
       std::size_t n = 16;
-      while (n < 2 * max_nodes) n *= 2;
-      keys = buffer<monomial>(n);
+      while (n < max_nodes + max_nodes / 2) n *= 2;  // load at most 2/3
+      keys = buffer<monomial>(n, uninitialized);  // read only where index is non-zero
       index = buffer<std::uint32_t>(n);
       mask = n - 1;
       shift = 64 - std::countr_zero(n);
@@ -269,8 +273,9 @@ struct fuse_plan {
     constexpr std::size_t lo = has_linear ? traced.group_begin[linear_arg] : 0;
     constexpr std::size_t nlin = has_linear ? shape_size(arg_shapes[linear_arg]) : 1;
 
-    buffer<split_term> split_buffer(traced.count);
-    buffer<std::uint32_t> start_buffer(nlin + 1), next_buffer(nlin), order_buffer(traced.count);
+    buffer<split_term> split_buffer(traced.count, uninitialized);
+    buffer<std::uint32_t> start_buffer(nlin + 1, uninitialized), next_buffer(nlin, uninitialized),
+        order_buffer(traced.count, uninitialized);
     split_term* const split = split_buffer.data();
     std::uint32_t *const start = start_buffer.data(), *const next = next_buffer.data(), *const order = order_buffer.data();
     const traced_term* const terms = traced.terms.data();

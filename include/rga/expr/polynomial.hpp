@@ -60,12 +60,18 @@ constexpr monomial multiply(monomial x, monomial y) {
   return x;
 }
 
-// An owning array of n value-initialized elements, move-only.
+struct uninitialized_t {};
+inline constexpr uninitialized_t uninitialized{};
+
+// An owning array of n value-initialized elements (or, with `uninitialized`, default-initialized
+// ones that are written before they are read: the constant evaluator zeroes element by element),
+// move-only.
 template <class T>
 class buffer {
  public:
   constexpr buffer() = default;
   constexpr explicit buffer(std::size_t n) : data_(n == 0 ? nullptr : new T[n]{}), size_(n) {}
+  constexpr buffer(std::size_t n, uninitialized_t) : data_(n == 0 ? nullptr : new T[n]), size_(n) {}
   constexpr buffer(buffer&& o) noexcept : data_(o.data_), size_(o.size_) {
     o.data_ = nullptr;
     o.size_ = 0;
@@ -115,9 +121,9 @@ constexpr poly_set empty_poly_set(std::size_t blades) { return {buffer<poly_term
 // in the order in which each (blade, monomial) first arrived.
 class term_accumulator {
  public:
-  constexpr explicit term_accumulator(std::size_t expected) : order_(expected) {
+  constexpr explicit term_accumulator(std::size_t expected) : order_(expected, uninitialized) {
     std::size_t size = 16;
-    while (size < 2 * expected) size *= 2;
+    while (size < expected + expected / 2) size *= 2;  // load at most 2/3
     shift_ = 64 - std::countr_zero(size);
     mask_ = size - 1;
     table_ = buffer<entry>(size);
@@ -144,9 +150,9 @@ class term_accumulator {
     for (std::size_t i = 0; i < used_; ++i)
       if (t[order[i]].coef != 0) ++begin[t[order[i]].tag];
     for (std::size_t b = 0; b < blades; ++b) begin[b + 1] += begin[b];
-    p.terms = buffer<poly_term>(begin[blades]);
+    p.terms = buffer<poly_term>(begin[blades], uninitialized);
     poly_term* const terms = p.terms.data();
-    buffer<std::uint32_t> next(blades);
+    buffer<std::uint32_t> next(blades, uninitialized);
     std::uint32_t* const at = next.data();
     for (std::size_t b = 0; b < blades; ++b) at[b] = begin[b];
     for (std::size_t i = 0; i < used_; ++i)
@@ -169,7 +175,7 @@ class term_accumulator {
 // Sorts each blade's terms by monomial, a canonical order for the emitted kernel (a bottom-up
 // merge sort on raw pointers: std::sort costs several times the constexpr steps).
 constexpr void sort_terms(poly_set& p) {
-  buffer<poly_term> scratch(p.terms.size());
+  buffer<poly_term> scratch(p.terms.size(), uninitialized);
   poly_term* const home = p.terms.data();
   const std::uint32_t* const begin = p.begin.data();
   for (std::size_t b = 0; b < p.blades(); ++b) {

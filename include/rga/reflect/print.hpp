@@ -3,12 +3,12 @@
 // The operators are templates on the stream's traits, so this header needs only the stream
 // declarations (<iosfwd>): the stream classes are complete wherever a stream is printed to (the
 // caller has included <ostream>, <iostream> or <sstream>), and a translation unit that never
-// prints does not pay for <ostream> and <sstream>.
+// prints does not pay for <ostream> and <sstream>. std::basic_string is declared by <iosfwd> and
+// complete wherever a stream is (the stream headers include <string>), so <string> is not here.
 #pragma once
 
 #include <cstddef>
 #include <iosfwd>
-#include <string>
 #include <string_view>
 #include <utility>
 
