@@ -449,10 +449,19 @@ struct common_scalar_of_all<A, B, R...> {
 
 }  // namespace detail
 
+namespace detail {
+// The body is default-constructed to be traced: only a captureless lambda (an empty class) can be.
 template <class F>
-struct fused {
+consteval bool check_traceable() {
   static_assert(std::is_empty_v<F> && std::is_default_constructible_v<F>,
                 "rga::fuse needs a captureless lambda: its body is traced at compile time");
+  return std::is_empty_v<F> && std::is_default_constructible_v<F>;
+}
+}  // namespace detail
+
+template <class F>
+struct fused {
+  static_assert(detail::check_traceable<F>());
 
   template <value... Args>
   constexpr auto operator()(const Args&... args) const {
@@ -485,7 +494,16 @@ constexpr fused<F> fuse(F) {
 }
 
 // The result shape of a fused kernel for the given argument types.
+namespace detail {
+template <class F, class... Args>
+consteval shape_t fused_shape_of() {
+  if constexpr (check_traceable<F>())
+    return fuse_plan<F, algebra_of<std::tuple_element_t<0, std::tuple<Args...>>>, shape_of<Args>...>::shape;
+  else
+    return 0;  // the static_assert above has said why
+}
+}  // namespace detail
 template <class F, value... Args>
-inline constexpr shape_t fused_shape = detail::fuse_plan<F, algebra_of<std::tuple_element_t<0, std::tuple<Args...>>>, shape_of<Args>...>::shape;
+inline constexpr shape_t fused_shape = detail::fused_shape_of<F, Args...>();
 
 }  // namespace rga
