@@ -1,4 +1,4 @@
-// Writes a translation unit to stdout: the product kernels of a compile-time probe
+// Writes a translation unit: the product kernels of a compile-time probe
 // (bench/compile_time_tus/every_product.cpp, or the products part of
 // every_operation_every_type.cpp with `interior`) written out as plain C++ functions, one per
 // kernel, on plain structs of doubles, with the same harness (each result's stored coefficients
@@ -14,7 +14,6 @@
 #include <rga/rga.hpp>
 #include <rga/symbolic.hpp>
 
-#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -47,25 +46,25 @@ template <class R>
 void emit(const R& result, const std::string& params, const std::string& args, std::string& harness) {
   constexpr std::size_t n = rga::shape_size(rga::shape_of<R>);
   const std::string f = "k" + std::to_string(kernel_count++);
+  if constexpr (n == 0) {  // an identically zero product: called, nothing read or summed (as in the probe)
+    std::string unused;
+    for (const char* v : {"a", "b"})
+      if (args.find(v) != std::string::npos) unused += std::string(" (void)") + v + ";";
+    body += "static inline c0 " + f + "(" + params + ") {" + unused + " return {}; }\n";
+    harness += "  (void)" + f + "(" + args + ");\n";
+    return;
+  }
   // every stored coefficient is assigned (no zero-initialization first, as in rga's kernels)
-  std::string text = "static inline c" + std::to_string(n) + " " + f + "(" + params + ") { c" + std::to_string(n) +
-                     (n == 0 ? " r{};" : " r;");
+  std::string text = "static inline c" + std::to_string(n) + " " + f + "(" + params + ") { c" + std::to_string(n) + " r;";
   [&]<std::size_t... K>(std::index_sequence<K...>) {
     ((text += " r.v[" + std::to_string(K) + "] = " + rga::formula(rga::get_slot<K>(result)) + ";"), ...);
   }(std::make_index_sequence<n>{});
-  if (n == 0)  // nothing reads the operands
-    for (const char* v : {"a", "b"})
-      if (args.find(v) != std::string::npos) text += std::string(" (void)") + v + ";";
   text += " return r; }\n";
   if (text.find('^') != std::string::npos || text.find('/') != std::string::npos) {
     std::cerr << "plain_kernels: a formula has a power or a fraction, which plain C++ would misread: " << text;
     std::exit(1);
   }
   body += text;
-  if (n == 0) {  // an identically zero product: called, nothing to sum (as in the probe)
-    harness += "  (void)" + f + "(" + args + ");\n";
-    return;
-  }
   harness += "  { const c" + std::to_string(n) + " r = " + f + "(" + args + ");";
   for (std::size_t k = 0; k < n; ++k) harness += " s += r.v[" + std::to_string(k) + "];";
   harness += " }\n";
