@@ -80,17 +80,6 @@ constexpr poly_set variables_poly_set(std::size_t first) {
   return p;
 }
 
-// f(a, b) for every blade a of ls and b of rs whose product under Op is non-zero: only the pairs
-// that give a term (nonzero_rows, as the product plans use), not all blade_count² of them.
-template <class Op, class Alg, class F>
-constexpr void for_each_product_pair(shape_t ls, shape_t rs, F&& f) {
-  const shape_t* const rows = nonzero_rows<Op, Alg>.data();
-  for (shape_t x = ls; x != 0; x &= x - 1) {
-    const auto a = static_cast<std::size_t>(__builtin_ctzll(x));
-    for (shape_t y = rows[a] & rs; y != 0; y &= y - 1) f(a, static_cast<std::size_t>(__builtin_ctzll(y)));
-  }
-}
-
 template <value V>
 struct expand<leaf<V>> {
   using algebra = algebra_of<V>;
@@ -126,16 +115,19 @@ struct expand<binary_node<Op, L, R>> {
   static constexpr term_bound bound() {
     const term_bound l = expand<L>::bound(), r = expand<R>::bound();
     const table_entry* const table = Op::template table<algebra>.data();
-    shape_t ls = 0, rs = 0;
-    for (std::size_t b = 0; b < nb; ++b) {
-      if (l[b] != 0) ls |= shape_t{1} << b;
+    const shape_t* const rows = nonzero_rows<Op, algebra>.data();
+    shape_t rs = 0;
+    for (std::size_t b = 0; b < nb; ++b)
       if (r[b] != 0) rs |= shape_t{1} << b;
-    }
     term_bound out{};
-    for_each_product_pair<Op, algebra>(ls, rs, [&](std::size_t a, std::size_t b) {
-      const table_entry e = table[a * nb + b];
-      out[e.index] = saturated(out[e.index] + saturated_product(l[a], r[b]));
-    });
+    for (std::size_t a = 0; a < nb; ++a) {
+      if (l[a] == 0) continue;
+      for (shape_t y = rows[a] & rs; y != 0; y &= y - 1) {
+        const std::size_t b = static_cast<std::size_t>(__builtin_ctzll(y));
+        const table_entry e = table[a * nb + b];
+        out[e.index] = saturated(out[e.index] + saturated_product(l[a], r[b]));
+      }
+    }
     return out;
   }
   static constexpr poly_set run(trace_context& ctx) {
@@ -144,24 +136,34 @@ struct expand<binary_node<Op, L, R>> {
     const table_entry* const table = Op::template table<algebra>.data();
     const poly_term *const lt = l.terms.data(), *const rt = r.terms.data();
     const std::uint32_t *const lb = l.begin.data(), *const rb = r.begin.data();
-    shape_t ls = 0, rs = 0;  // the blades with terms
+    const shape_t* const rows = nonzero_rows<Op, algebra>.data();
+    // Only the blade pairs with terms on both sides and a non-zero product (the shapes' masks).
+    shape_t ls = 0, rs = 0;
     for (std::size_t b = 0; b < nb; ++b) {
       if (lb[b] != lb[b + 1]) ls |= shape_t{1} << b;
       if (rb[b] != rb[b + 1]) rs |= shape_t{1} << b;
     }
     std::size_t raw = 0;
-    for_each_product_pair<Op, algebra>(ls, rs, [&](std::size_t a, std::size_t b) {
-      raw += std::size_t(lb[a + 1] - lb[a]) * std::size_t(rb[b + 1] - rb[b]);
-    });
-    term_accumulator acc(raw);
-    for_each_product_pair<Op, algebra>(ls, rs, [&](std::size_t a, std::size_t b) {
-      const table_entry e = table[a * nb + b];
-      for (std::uint32_t i = lb[a]; i < lb[a + 1]; ++i) {
-        const monomial x = lt[i].key;
-        const long long c = e.coef * lt[i].coef;
-        for (std::uint32_t j = rb[b]; j < rb[b + 1]; ++j) acc.add(e.index, multiply(x, rt[j].key), c * rt[j].coef);
+    for (shape_t x = ls; x != 0; x &= x - 1) {
+      const std::size_t a = static_cast<std::size_t>(__builtin_ctzll(x));
+      for (shape_t y = rows[a] & rs; y != 0; y &= y - 1) {
+        const std::size_t b = static_cast<std::size_t>(__builtin_ctzll(y));
+        raw += std::size_t(lb[a + 1] - lb[a]) * std::size_t(rb[b + 1] - rb[b]);
       }
-    });
+    }
+    term_accumulator acc(raw);
+    for (shape_t x = ls; x != 0; x &= x - 1) {
+      const std::size_t a = static_cast<std::size_t>(__builtin_ctzll(x));
+      for (shape_t y = rows[a] & rs; y != 0; y &= y - 1) {
+        const std::size_t b = static_cast<std::size_t>(__builtin_ctzll(y));
+        const table_entry e = table[a * nb + b];
+        for (std::uint32_t i = lb[a]; i < lb[a + 1]; ++i) {
+          const monomial x = lt[i].key;
+          const long long c = e.coef * lt[i].coef;
+          for (std::uint32_t j = rb[b]; j < rb[b + 1]; ++j) acc.add(e.index, multiply(x, rt[j].key), c * rt[j].coef);
+        }
+      }
+    }
     return acc.finish(nb);
   }
 };
