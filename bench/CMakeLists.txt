@@ -5,9 +5,17 @@
 find_package(benchmark REQUIRED)
 
 file(GLOB rga_bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# plain_kernels.cpp is a program of its own (it prints the plain-C++ twins that
+# bench/compile_time and tests/test_plain_twin compile), not a benchmark.
+list(REMOVE_ITEM rga_bench_sources ${CMAKE_CURRENT_SOURCE_DIR}/plain_kernels.cpp)
 if(rga_bench_sources)
   add_executable(rga_bench ${rga_bench_sources})
   target_link_libraries(rga_bench PRIVATE rga_test_support benchmark::benchmark)
+  # The self-check (every baseline formula against rga, bench/main.cpp) runs before any
+  # benchmark; listing the benchmarks runs it and nothing else, so it can be a test.
+  if(RGA_BUILD_TESTS)
+    add_test(NAME rga_bench_self_check COMMAND rga_bench --benchmark_list_tests=true)
+  endif()
 else()
   message(STATUS "rga: no bench/*.cpp yet, rga_bench not defined")
 endif()
