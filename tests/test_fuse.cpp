@@ -261,6 +261,52 @@ TEST_CASE("fuse's sandwich and rga::sandwich: same shapes, values and operation 
   CHECK(same_dense(rga::sandwich(qf, l), sandwich_kernel(qf, l), 1e-14));
 }
 
+// rga::sandwich computes its trace straight from the tables (sandwich_body::traced_body); fuse's
+// general expansion of the same body must give the same terms, in the same order, for every
+// shape: compared here term by term on every ordered pair of named types of both algebras and on
+// a few shapes that are not named (a dense X, a mixed-grade u, an empty one).
+template <class Alg, rga::shape_t SX, rga::shape_t SU>
+constexpr bool direct_trace_is_expansion() {
+  constexpr auto direct = rga::detail::sandwich_body::traced_body<Alg, SX, SU>::trace();
+  constexpr auto expanded = rga::detail::expanded_body<rga::detail::sandwich_body, Alg, SX, SU>::trace();
+  if (direct.count != expanded.count || direct.shape != expanded.shape) return false;
+  for (std::size_t t = 0; t < direct.count; ++t)
+    if (direct.terms[t].key != expanded.terms[t].key || direct.terms[t].coef != expanded.terms[t].coef ||
+        direct.terms[t].blade != expanded.terms[t].blade)
+      return false;
+  for (std::size_t g = 0; g < direct.group_begin.size(); ++g)
+    if (direct.group_begin[g] != expanded.group_begin[g]) return false;
+  return direct.count > 0 || SX == 0 || SU == 0;  // a named pair always has terms
+}
+template <class Alg, class X, class... U>
+constexpr int direct_trace_mismatches() {
+  return (int(!direct_trace_is_expansion<Alg, rga::shape_of<X>, rga::shape_of<U>>()) + ...);
+}
+template <class Alg, class... X>
+constexpr int direct_trace_mismatches_all_pairs() {
+  return (direct_trace_mismatches<Alg, X, X...>() + ...);
+}
+
+TEST_CASE("rga::sandwich's direct trace is fuse's expansion of X * u * ~X, term for term", "[fuse][sandwich]") {
+  using D = double;
+  constexpr int rigid3_mismatches =
+      direct_trace_mismatches_all_pairs<rga::rigid3, rga::point<D>, rga::line<D>, rga::plane<D>, rga::motor<D>,
+                                        rga::flector<D>, rga::magnitude<D>>();
+  constexpr int rigid2_mismatches =
+      direct_trace_mismatches_all_pairs<rga::rigid2, rga::planar::point<D>, rga::planar::line<D>,
+                                        rga::planar::motor<D>, rga::planar::flector<D>, rga::planar::magnitude<D>>();
+  static_assert(rigid3_mismatches == 0 && rigid2_mismatches == 0);
+  CHECK(rigid3_mismatches == 0);
+  CHECK(rigid2_mismatches == 0);
+  // Shapes no named type has: every blade (X), grades 0, 1 and 3 mixed (u), nothing.
+  constexpr rga::shape_t dense = 0xFFFF, mixed = 0x1 | 0x2 | 0x10 | 0x4000;
+  static_assert(direct_trace_is_expansion<rga::rigid3, dense, rga::shape_of<rga::point<D>>>());
+  static_assert(direct_trace_is_expansion<rga::rigid3, rga::shape_of<rga::motor<D>>, mixed>());
+  static_assert(direct_trace_is_expansion<rga::rigid3, mixed, mixed>());
+  static_assert(direct_trace_is_expansion<rga::rigid3, rga::shape_of<rga::motor<D>>, 0>());
+  CHECK(direct_trace_is_expansion<rga::rigid3, dense, rga::shape_of<rga::point<D>>>());
+}
+
 // ---- shapes: terms that cancel leave the result type ----------------------------------------
 
 TEST_CASE("fuse: p ^ p has the empty shape", "[fuse][shape]") {

@@ -152,12 +152,14 @@ constexpr void fuse_add_cell(R& out, const C& cell) {
   }
 }
 
+// The traced form of a body F for argument shapes S: its expression tree (the lambda run on
+// placeholders), expanded. What a plan needs from a body: the degree of its terms, its number
+// of groups (arguments, then leaves of the body), a capacity for its terms, and trace().
 template <class F, class Alg, shape_t... S>
-struct fuse_plan {
+struct expanded_body {
   static constexpr std::size_t nargs = sizeof...(S);
   static constexpr std::size_t nb = blade_count<Alg>;
 
-  // The lambda's expression tree for placeholders of the argument shapes.
   using tree = decltype(as_expression([]<std::size_t... I>(std::index_sequence<I...>) {
     return F{}(placeholder<Alg, S, I>{}...);
   }(std::make_index_sequence<nargs>{})));
@@ -167,6 +169,7 @@ struct fuse_plan {
                 "rga::fuse: the expanded expression has terms of degree above 8 (max_degree): fuse a "
                 "smaller part of it and compose the rest");
 
+  static constexpr std::size_t degree = expand<tree>::degree;
   static constexpr std::size_t groups = nargs + expand<tree>::leaves;
   static constexpr std::size_t capacity = [] {
     const term_bound b = expand<tree>::bound();
@@ -175,7 +178,6 @@ struct fuse_plan {
     return total < max_fused_terms ? static_cast<std::size_t>(total) : max_fused_terms;
   }();
 
-  // ---- (1) trace ----
   static constexpr trace_result<capacity, groups> trace() {
     constexpr std::array<shape_t, nargs> arg_shapes{S...};
     trace_context ctx(groups);
@@ -193,7 +195,29 @@ struct fuse_plan {
     for (std::size_t g = 0; g <= groups; ++g) r.group_begin[g] = ctx.group_begin[g];
     return r;
   }
-  static constexpr auto traced = trace();
+};
+
+// A body may give its traced form itself, as F::traced_body<Alg, S...> with the members of
+// expanded_body and the same trace (the sandwich: expr/sandwich.hpp); then no tree is built.
+template <class F, class Alg, shape_t... S>
+struct traced_body_of {
+  using type = expanded_body<F, Alg, S...>;
+};
+template <class F, class Alg, shape_t... S>
+  requires requires { typename F::template traced_body<Alg, S...>; }
+struct traced_body_of<F, Alg, S...> {
+  using type = typename F::template traced_body<Alg, S...>;
+};
+
+template <class F, class Alg, shape_t... S>
+struct fuse_plan {
+  static constexpr std::size_t nargs = sizeof...(S);
+  static constexpr std::size_t nb = blade_count<Alg>;
+
+  // ---- (1) trace ----
+  using body = typename traced_body_of<F, Alg, S...>::type;
+  static constexpr std::size_t groups = body::groups;
+  static constexpr auto traced = body::trace();
   static constexpr shape_t shape = traced.shape;
   static constexpr std::size_t size = shape_size(shape);
 
@@ -219,7 +243,7 @@ struct fuse_plan {
   // degree, less one with a linear argument. (The bound sizes the node arrays and hash table,
   // which the constant evaluator fills element by element: an overestimate costs time.)
   static constexpr std::size_t node_degree =
-      expand<tree>::degree - (linear_arg != no_linear && expand<tree>::degree > 0 ? 1 : 0);
+      body::degree - (linear_arg != no_linear && body::degree > 0 ? 1 : 0);
   static constexpr std::size_t max_nodes = traced.count * (node_degree == 0 ? 1 : node_degree);
   static constexpr std::size_t variable_count = traced.group_begin[groups] - 1;
   using emitted_tables = fuse_tables<max_nodes, traced.count, traced.count, variable_count, size>;
@@ -471,7 +495,7 @@ struct fused {
                   "rga: the operands belong to different algebras (e.g. a rigid3 value and a rigid2 value)");
     using Plan = detail::fuse_plan<F, Alg, shape_of<Args>...>;
     using T = common_scalar_t<typename detail::common_scalar_of_all<Args...>::type,
-                              typename expr_traits<typename Plan::tree>::scalar_type>;
+                              typename expr_traits<typename Plan::body::tree>::scalar_type>;
     // Values and scalars met in the lambda's body are leaves too: collect them from a run of the
     // lambda on placeholders (which builds the tree and computes nothing).
     const auto tree = detail::as_expression([]<std::size_t... I>(std::index_sequence<I...>) {

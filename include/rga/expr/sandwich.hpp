@@ -23,11 +23,81 @@ namespace rga {
 
 namespace detail {
 // The traced body of the sandwich: X ⟇ u ⟇ antireverse(X).
+//
+// Its trace is computed straight from the tables instead of by fuse's general expansion (which
+// builds the polynomials of x ⟇ u, multiplies them by those of ~x and combines like terms in a
+// hash table): the term x_a u_j x_b lands on the blade of e_a ⟇ e_j ⟇ e_b with the product of
+// the two table signs and ~x's sign for b, and x_a x_b = x_b x_a makes (a, b) and (b, a) one
+// monomial. So the terms are one dense array over (a <= b, j), visited in key order: no hashing
+// and no sorting. The result is the general expansion's, term for term and in the same order
+// (tests/test_fuse.cpp compares the two on every pair of named shapes); only the constant
+// evaluation is cheaper (a sandwich is the most used traced kernel).
 struct sandwich_body {
   template <class X, class U>
   constexpr auto operator()(const X& x, const U& u) const {
     return x * u * ~x;
   }
+
+  // The traced form for fuse_plan (fuse.hpp: expanded_body has the same members).
+  template <class Alg, shape_t SX, shape_t SU>
+  struct traced_body {
+    static constexpr std::size_t degree = 3, groups = 2;
+    static constexpr std::size_t nb = blade_count<Alg>, nx = shape_size(SX), nu = shape_size(SU);
+    static constexpr std::size_t pairs = nx * (nx + 1) / 2, cells = pairs * nu == 0 ? 1 : pairs * nu;
+    // one term at most per cell (a <= b, j)
+    static constexpr std::size_t capacity = pairs * nu < max_fused_terms ? pairs * nu : max_fused_terms;
+
+    static constexpr trace_result<capacity, groups> trace() {
+      const table_entry* const product = ops::geometric_antiproduct::table<Alg>.data();
+      const table_entry* const antireverse = ops::antireverse::table<Alg>.data();
+      std::uint8_t bx[nx == 0 ? 1 : nx] = {}, bu[nu == 0 ? 1 : nu] = {};
+      for (std::size_t a = 0; a < nx; ++a) bx[a] = static_cast<std::uint8_t>(blade_at(SX, a));
+      for (std::size_t j = 0; j < nu; ++j) bu[j] = static_cast<std::uint8_t>(blade_at(SU, j));
+      // cell (a <= b, j) at (pair_begin[a] + b - a) * nu + j: pairs in lexicographic order
+      std::size_t pair_begin[nx == 0 ? 1 : nx] = {};
+      for (std::size_t a = 1; a < nx; ++a) pair_begin[a] = pair_begin[a - 1] + (nx - (a - 1));
+      long long coef[cells] = {};
+      std::uint8_t blade[cells] = {};
+      for (std::size_t a = 0; a < nx; ++a)
+        for (std::size_t j = 0; j < nu; ++j) {
+          const table_entry first = product[bx[a] * nb + bu[j]];
+          if (first.coef == 0) continue;
+          for (std::size_t b = 0; b < nx; ++b) {
+            const table_entry second = product[first.index * nb + bx[b]];
+            if (second.coef == 0) continue;
+            const std::size_t lo = a < b ? a : b, hi = a < b ? b : a;
+            const std::size_t c = (pair_begin[lo] + hi - lo) * nu + j;
+            coef[c] += static_cast<long long>(first.coef) * second.coef * antireverse[bx[b]].coef;
+            blade[c] = second.index;
+          }
+        }
+      // By blade, each blade's terms in key order (a stable counting sort of the cells, which are
+      // in key order: the variables are x_a = a + 1, u_j = nx + j + 1, and every u_j is above x).
+      trace_result<capacity, groups> r{};
+      std::uint32_t begin[nb + 1] = {};
+      for (std::size_t c = 0; c < pairs * nu; ++c)
+        if (coef[c] != 0) ++begin[blade[c] + 1];
+      for (std::size_t k = 0; k < nb; ++k) {
+        if (begin[k + 1] != 0) r.shape |= shape_t{1} << k;
+        begin[k + 1] += begin[k];
+      }
+      r.count = begin[nb];
+      if (r.count > capacity) fused_expression_has_too_many_terms();
+      for (std::size_t lo = 0; lo < nx; ++lo)
+        for (std::size_t hi = lo; hi < nx; ++hi)
+          for (std::size_t j = 0; j < nu; ++j) {
+            const std::size_t c = (pair_begin[lo] + hi - lo) * nu + j;
+            if (coef[c] == 0) continue;
+            const monomial key = variable_monomial(lo + 1) | (variable_monomial(hi + 1) >> 8) |
+                                 (variable_monomial(nx + j + 1) >> 16);
+            r.terms[begin[blade[c]]++] = {key, coef[c], blade[c]};
+          }
+      r.group_begin[0] = 1;
+      r.group_begin[1] = static_cast<std::uint16_t>(1 + nx);
+      r.group_begin[2] = static_cast<std::uint16_t>(1 + nx + nu);
+      return r;
+    }
+  };
 };
 template <class Alg, shape_t SX, shape_t SU>
 using sandwich_plan = fuse_plan<sandwich_body, Alg, SX, SU>;
