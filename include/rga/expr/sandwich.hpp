@@ -1,7 +1,8 @@
 // The fused sandwich X ⟇ u ⟇ ~X: rga::fuse (fuse.hpp) of that expression, nothing else.
 //
-// The trace expands X ⟇ u ⟇ ~X with X's slots as variables that occur twice (x_a x_b and x_b x_a
-// are one monomial), so terms that cancel vanish from the result shape: a motor moving a point
+// The trace (computed from the tables directly, see sandwich_body) expands X ⟇ u ⟇ ~X with X's
+// slots as variables that occur twice (x_a x_b and x_b x_a are one monomial), so terms that
+// cancel vanish from the result shape: a motor moving a point
 // gives exactly a point. u occurs once in every term, so it is the kernel's linear argument and
 // the kernel runs in two stages: the linear map u -> X ⟇ u ⟇ ~X as cells M_rj = Σ c · x_a x_b
 // (the products x_a x_b are shared between cells), then out_r = Σ_j M_rj u_j.
