@@ -264,7 +264,8 @@ TEST_CASE("fuse's sandwich and rga::sandwich: same shapes, values and operation 
 // rga::sandwich computes its trace straight from the tables (sandwich_body::traced_body); fuse's
 // general expansion of the same body must give the same terms, in the same order, for every
 // shape: compared here term by term on every ordered pair of named types of both algebras and on
-// a few shapes that are not named (a dense X, a mixed-grade u, an empty one).
+// shapes no named type has (dense, mixed grades, one blade, empty X and empty u). The values of
+// rga::sandwich on the unnamed shapes are checked against the eager chain at run time.
 template <class Alg, rga::shape_t SX, rga::shape_t SU>
 constexpr bool direct_trace_is_expansion() {
   constexpr auto direct = rga::detail::sandwich_body::traced_body<Alg, SX, SU>::trace();
@@ -276,35 +277,68 @@ constexpr bool direct_trace_is_expansion() {
       return false;
   for (std::size_t g = 0; g < direct.group_begin.size(); ++g)
     if (direct.group_begin[g] != expanded.group_begin[g]) return false;
-  return direct.count > 0 || SX == 0 || SU == 0;  // a named pair always has terms
+  return true;
+}
+// (A sandwich of one named type by another always has terms, so an empty trace is a mismatch.)
+template <class Alg, class X, class U>
+constexpr bool named_pair_matches() {
+  return direct_trace_is_expansion<Alg, rga::shape_of<X>, rga::shape_of<U>>() &&
+         rga::detail::sandwich_body::traced_body<Alg, rga::shape_of<X>, rga::shape_of<U>>::trace().count > 0;
 }
 template <class Alg, class X, class... U>
 constexpr int direct_trace_mismatches() {
-  return (int(!direct_trace_is_expansion<Alg, rga::shape_of<X>, rga::shape_of<U>>()) + ...);
+  return (int(!named_pair_matches<Alg, X, U>()) + ...);
 }
 template <class Alg, class... X>
 constexpr int direct_trace_mismatches_all_pairs() {
   return (direct_trace_mismatches<Alg, X, X...>() + ...);
 }
 
+template <class Alg, rga::shape_t SX, rga::shape_t SU, class Gen>
+bool sandwich_is_eager_chain(Gen& gen) {
+  using X = rga::basic_multivector<Alg, double, SX>;
+  using U = rga::basic_multivector<Alg, double, SU>;
+  const auto x = random_value<X>(gen);
+  const auto u = random_value<U>(gen);
+  return same_dense(rga::sandwich(x, u), eager_sandwich(x, u), 1e-12);
+}
+
 TEST_CASE("rga::sandwich's direct trace is fuse's expansion of X * u * ~X, term for term", "[fuse][sandwich]") {
   using D = double;
-  constexpr int rigid3_mismatches =
-      direct_trace_mismatches_all_pairs<rga::rigid3, rga::point<D>, rga::line<D>, rga::plane<D>, rga::motor<D>,
-                                        rga::flector<D>, rga::magnitude<D>>();
-  constexpr int rigid2_mismatches =
-      direct_trace_mismatches_all_pairs<rga::rigid2, rga::planar::point<D>, rga::planar::line<D>,
-                                        rga::planar::motor<D>, rga::planar::flector<D>, rga::planar::magnitude<D>>();
-  static_assert(rigid3_mismatches == 0 && rigid2_mismatches == 0);
-  CHECK(rigid3_mismatches == 0);
-  CHECK(rigid2_mismatches == 0);
-  // Shapes no named type has: every blade (X), grades 0, 1 and 3 mixed (u), nothing.
-  constexpr rga::shape_t dense = 0xFFFF, mixed = 0x1 | 0x2 | 0x10 | 0x4000;
-  static_assert(direct_trace_is_expansion<rga::rigid3, dense, rga::shape_of<rga::point<D>>>());
-  static_assert(direct_trace_is_expansion<rga::rigid3, rga::shape_of<rga::motor<D>>, mixed>());
-  static_assert(direct_trace_is_expansion<rga::rigid3, mixed, mixed>());
-  static_assert(direct_trace_is_expansion<rga::rigid3, rga::shape_of<rga::motor<D>>, 0>());
-  CHECK(direct_trace_is_expansion<rga::rigid3, dense, rga::shape_of<rga::point<D>>>());
+  using rga::rigid2;
+  using rga::rigid3;
+  // rga::sandwich's plan takes the direct trace (not the expansion, which would pass the rest).
+  static_assert(std::is_same_v<rga::detail::sandwich_plan<rigid3, 0xFF, 0x1E>::body,
+                               rga::detail::sandwich_body::traced_body<rigid3, 0xFF, 0x1E>>);
+  static_assert(direct_trace_mismatches_all_pairs<rigid3, rga::point<D>, rga::line<D>, rga::plane<D>, rga::motor<D>,
+                                                  rga::flector<D>, rga::magnitude<D>>() == 0);
+  static_assert(direct_trace_mismatches_all_pairs<rigid2, rga::planar::point<D>, rga::planar::line<D>,
+                                                  rga::planar::motor<D>, rga::planar::flector<D>,
+                                                  rga::planar::magnitude<D>>() == 0);
+  // Shapes no named type has: every blade, grades 0, 1 and 3 mixed, one blade, nothing.
+  constexpr rga::shape_t dense3 = 0xFFFF, dense2 = 0xFF, mixed = 0x1 | 0x2 | 0x10 | 0x4000;
+  constexpr rga::shape_t point3 = rga::shape_of<rga::point<D>>, motor3 = rga::shape_of<rga::motor<D>>;
+  static_assert(direct_trace_is_expansion<rigid3, dense3, point3>());
+  static_assert(direct_trace_is_expansion<rigid3, motor3, mixed>());
+  static_assert(direct_trace_is_expansion<rigid3, mixed, mixed>());
+  static_assert(direct_trace_is_expansion<rigid3, 1u << 15, point3>());  // the antiscalar alone
+  static_assert(direct_trace_is_expansion<rigid3, 1u << 1, mixed>());    // e1 alone: no terms (e4² = 0)
+  static_assert(rga::detail::sandwich_body::traced_body<rigid3, 1u << 1, mixed>::trace().count == 0);
+  static_assert(direct_trace_is_expansion<rigid3, 1u << 4, mixed>());    // e4 alone
+  static_assert(direct_trace_is_expansion<rigid3, motor3, 0>());
+  static_assert(direct_trace_is_expansion<rigid3, 0, point3>());
+  static_assert(direct_trace_is_expansion<rigid2, dense2, dense2>());
+  static_assert(direct_trace_is_expansion<rigid2, 1u << 3, dense2>());
+
+  std::mt19937 gen(311);
+  CHECK(sandwich_is_eager_chain<rigid3, dense3, point3>(gen));
+  CHECK(sandwich_is_eager_chain<rigid3, motor3, mixed>(gen));
+  CHECK(sandwich_is_eager_chain<rigid3, mixed, mixed>(gen));
+  CHECK(sandwich_is_eager_chain<rigid3, 1u << 15, point3>(gen));
+  CHECK(sandwich_is_eager_chain<rigid3, 1u << 1, mixed>(gen));
+  CHECK(sandwich_is_eager_chain<rigid3, 1u << 4, mixed>(gen));
+  CHECK(sandwich_is_eager_chain<rigid2, dense2, dense2>(gen));
+  CHECK(sandwich_is_eager_chain<rigid2, 1u << 3, dense2>(gen));
 }
 
 // ---- shapes: terms that cancel leave the result type ----------------------------------------

@@ -14,7 +14,8 @@
 //
 // Compile time: a plan is three constant evaluations, each done once. (1) trace: the expansion,
 // into a fixed-capacity list of the result's terms (the capacity is a bound on the raw term count
-// computed from the shapes alone). (2) emit: nodes, terms and cells from that list, into arrays
+// computed from the shapes alone; a body may instead give its trace itself, as rga::sandwich's
+// does, computed from the tables without a tree). (2) emit: nodes, terms and cells from that list, into arrays
 // sized by its term count. (3) the same tables copied to their exact sizes, which the kernel
 // reads. Combining like terms and finding shared nodes use hash tables, monomials are 64-bit
 // keys, and the kernel is emitted with braced-list pack expansions (no fold expression grows
@@ -154,7 +155,7 @@ constexpr void fuse_add_cell(R& out, const C& cell) {
 
 // The traced form of a body F for argument shapes S: its expression tree (the lambda run on
 // placeholders), expanded. What a plan needs from a body: the degree of its terms, its number
-// of groups (arguments, then leaves of the body), a capacity for its terms, and trace().
+// of groups (arguments, then leaves of the body) and trace() (a trace_result of some capacity).
 template <class F, class Alg, shape_t... S>
 struct expanded_body {
   static constexpr std::size_t nargs = sizeof...(S);
@@ -197,8 +198,9 @@ struct expanded_body {
   }
 };
 
-// A body may give its traced form itself, as F::traced_body<Alg, S...> with the members of
-// expanded_body and the same trace (the sandwich: expr/sandwich.hpp); then no tree is built.
+// A body may give its traced form itself, as F::traced_body<Alg, S...> with degree, groups and
+// trace() of the same values as expanded_body's (the sandwich: expr/sandwich.hpp); then no tree
+// is built for the plan.
 template <class F, class Alg, shape_t... S>
 struct traced_body_of {
   using type = expanded_body<F, Alg, S...>;
@@ -494,13 +496,13 @@ struct fused {
     static_assert((std::is_same_v<Alg, algebra_of<Args>> && ...),
                   "rga: the operands belong to different algebras (e.g. a rigid3 value and a rigid2 value)");
     using Plan = detail::fuse_plan<F, Alg, shape_of<Args>...>;
-    using T = common_scalar_t<typename detail::common_scalar_of_all<Args...>::type,
-                              typename expr_traits<typename Plan::body::tree>::scalar_type>;
     // Values and scalars met in the lambda's body are leaves too: collect them from a run of the
     // lambda on placeholders (which builds the tree and computes nothing).
     const auto tree = detail::as_expression([]<std::size_t... I>(std::index_sequence<I...>) {
       return F{}(placeholder<Alg, shape_of<Args>, I>{}...);
     }(std::index_sequence_for<Args...>{}));
+    using T = common_scalar_t<typename detail::common_scalar_of_all<Args...>::type,
+                              typename expr_traits<std::remove_cvref_t<decltype(tree)>>::scalar_type>;
     const auto all = std::tuple_cat(std::tie(args...), detail::collect_leaves(tree));
     std::array<T, Plan::n.cells> cells{};
     Plan::template eval_cells<T>(all, cells);

@@ -1,8 +1,8 @@
-// The fused sandwich X ⟇ u ⟇ ~X: rga::fuse (fuse.hpp) of that expression, nothing else.
+// The fused sandwich X ⟇ u ⟇ ~X: an rga::fuse plan (fuse.hpp) of that expression, whose trace
+// is computed from the tables directly (sandwich_body) rather than by expanding a tree.
 //
-// The trace (computed from the tables directly, see sandwich_body) expands X ⟇ u ⟇ ~X with X's
-// slots as variables that occur twice (x_a x_b and x_b x_a are one monomial), so terms that
-// cancel vanish from the result shape: a motor moving a point
+// The trace expands X ⟇ u ⟇ ~X with X's slots as variables that occur twice (x_a x_b and x_b x_a
+// are one monomial), so terms that cancel vanish from the result shape: a motor moving a point
 // gives exactly a point. u occurs once in every term, so it is the kernel's linear argument and
 // the kernel runs in two stages: the linear map u -> X ⟇ u ⟇ ~X as cells M_rj = Σ c · x_a x_b
 // (the products x_a x_b are shared between cells), then out_r = Σ_j M_rj u_j.
@@ -44,9 +44,17 @@ struct sandwich_body {
   struct traced_body {
     static constexpr std::size_t degree = 3, groups = 2;
     static constexpr std::size_t nb = blade_count<Alg>, nx = shape_size(SX), nu = shape_size(SU);
-    static constexpr std::size_t pairs = nx * (nx + 1) / 2, cells = pairs * nu == 0 ? 1 : pairs * nu;
+    static constexpr std::size_t pairs = nx * (nx + 1) / 2, entries = pairs * nu == 0 ? 1 : pairs * nu;
     // one term at most per cell (a <= b, j)
     static constexpr std::size_t capacity = pairs * nu < max_fused_terms ? pairs * nu : max_fused_terms;
+
+    // ~x only changes signs: the antireverse table maps every blade to itself.
+    static constexpr bool antireverse_keeps_blades = [] {
+      for (std::size_t b = 0; b < nb; ++b)
+        if (ops::antireverse::table<Alg>[b].index != b) return false;
+      return true;
+    }();
+    static_assert(antireverse_keeps_blades, "rga: the sandwich's direct trace assumes ~x keeps every blade");
 
     static constexpr trace_result<capacity, groups> trace() {
       const table_entry* const product = ops::geometric_antiproduct::table<Alg>.data();
@@ -54,11 +62,11 @@ struct sandwich_body {
       std::uint8_t bx[nx == 0 ? 1 : nx] = {}, bu[nu == 0 ? 1 : nu] = {};
       for (std::size_t a = 0; a < nx; ++a) bx[a] = static_cast<std::uint8_t>(blade_at(SX, a));
       for (std::size_t j = 0; j < nu; ++j) bu[j] = static_cast<std::uint8_t>(blade_at(SU, j));
-      // cell (a <= b, j) at (pair_begin[a] + b - a) * nu + j: pairs in lexicographic order
+      // entry (a <= b, j) at (pair_begin[a] + b - a) * nu + j: pairs in lexicographic order
       std::size_t pair_begin[nx == 0 ? 1 : nx] = {};
       for (std::size_t a = 1; a < nx; ++a) pair_begin[a] = pair_begin[a - 1] + (nx - (a - 1));
-      long long coef[cells] = {};
-      std::uint8_t blade[cells] = {};
+      long long coef[entries] = {};
+      std::uint8_t blade[entries] = {};
       for (std::size_t a = 0; a < nx; ++a)
         for (std::size_t j = 0; j < nu; ++j) {
           const table_entry first = product[bx[a] * nb + bu[j]];
@@ -72,7 +80,7 @@ struct sandwich_body {
             blade[c] = second.index;
           }
         }
-      // By blade, each blade's terms in key order (a stable counting sort of the cells, which are
+      // By blade, each blade's terms in key order (a stable counting sort of the entries, which are
       // in key order: the variables are x_a = a + 1, u_j = nx + j + 1, and every u_j is above x).
       trace_result<capacity, groups> r{};
       std::uint32_t begin[nb + 1] = {};
