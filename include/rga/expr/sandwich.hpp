@@ -39,13 +39,13 @@ struct sandwich_body {
     return x * u * ~x;
   }
 
-  // The traced form for fuse_plan (fuse.hpp: expanded_body has the same members).
+  // The traced form for fuse_plan: degree, groups and trace(), as fuse.hpp's expanded_body has.
   template <class Alg, shape_t SX, shape_t SU>
   struct traced_body {
     static constexpr std::size_t degree = 3, groups = 2;
     static constexpr std::size_t nb = blade_count<Alg>, nx = shape_size(SX), nu = shape_size(SU);
     static constexpr std::size_t pairs = nx * (nx + 1) / 2, entries = pairs * nu == 0 ? 1 : pairs * nu;
-    // one term at most per cell (a <= b, j)
+    // one term at most per entry (a <= b, j)
     static constexpr std::size_t capacity = pairs * nu < max_fused_terms ? pairs * nu : max_fused_terms;
 
     // ~x only changes signs: the antireverse table maps every blade to itself.
@@ -57,6 +57,9 @@ struct sandwich_body {
     static_assert(antireverse_keeps_blades, "rga: the sandwich's direct trace assumes ~x keeps every blade");
 
     static constexpr trace_result<capacity, groups> trace() {
+      // Variables numbered as the expansion numbers them (expand.hpp): X's slots, then u's.
+      trace_context ctx(groups);
+      const std::size_t x_first = ctx.open_group(nx), u_first = ctx.open_group(nu);
       const table_entry* const product = ops::geometric_antiproduct::table<Alg>.data();
       const table_entry* const antireverse = ops::antireverse::table<Alg>.data();
       std::uint8_t bx[nx == 0 ? 1 : nx] = {}, bu[nu == 0 ? 1 : nu] = {};
@@ -81,7 +84,7 @@ struct sandwich_body {
           }
         }
       // By blade, each blade's terms in key order (a stable counting sort of the entries, which are
-      // in key order: the variables are x_a = a + 1, u_j = nx + j + 1, and every u_j is above x).
+      // in key order: every u_j is numbered above every x_a).
       trace_result<capacity, groups> r{};
       std::uint32_t begin[nb + 1] = {};
       for (std::size_t c = 0; c < pairs * nu; ++c)
@@ -97,13 +100,11 @@ struct sandwich_body {
           for (std::size_t j = 0; j < nu; ++j) {
             const std::size_t c = (pair_begin[lo] + hi - lo) * nu + j;
             if (coef[c] == 0) continue;
-            const monomial key = variable_monomial(lo + 1) | (variable_monomial(hi + 1) >> 8) |
-                                 (variable_monomial(nx + j + 1) >> 16);
+            const monomial key = multiply(multiply(variable_monomial(x_first + lo), variable_monomial(x_first + hi)),
+                                          variable_monomial(u_first + j));
             r.terms[begin[blade[c]]++] = {key, coef[c], blade[c]};
           }
-      r.group_begin[0] = 1;
-      r.group_begin[1] = static_cast<std::uint16_t>(1 + nx);
-      r.group_begin[2] = static_cast<std::uint16_t>(1 + nx + nu);
+      for (std::size_t g = 0; g <= groups; ++g) r.group_begin[g] = ctx.group_begin[g];
       return r;
     }
   };
