@@ -64,9 +64,9 @@ if(RGA_BUILD_TESTS OR RGA_BUILD_EXAMPLES OR RGA_BUILD_VERIFY OR RGA_BUILD_BENCH)
   endif()
 
   # Everything a test, verification program or benchmark needs besides rga:
-  # warnings, tests/ on the include path (tests/support/*.hpp), the seed tables.
-  cmake_path(SET _rga_seed NORMALIZE "${PROJECT_SOURCE_DIR}/../shared/data/seed-tables.json")
-  set(RGA_SEED_TABLES_FILE "${_rga_seed}" CACHE FILEPATH
+  # warnings, tests/ on the include path (tests/support/*.hpp), the seed tables (test data in
+  # the checkout: nothing the project builds or tests reads a path outside it).
+  set(RGA_SEED_TABLES_FILE "${PROJECT_SOURCE_DIR}/tests/data/seed-tables.json" CACHE FILEPATH
     "The talk's tables (JSON) the tests check the computed tables against")
   if(NOT EXISTS "${RGA_SEED_TABLES_FILE}")
     message(WARNING "rga: seed tables not found at ${RGA_SEED_TABLES_FILE} "

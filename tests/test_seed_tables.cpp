@@ -1,5 +1,5 @@
-// The computed rigid3 tables against the talk's tables (../shared/data/seed-tables.json, read at
-// run time): every entry of the four product tables (4 x 256) and the eight unary tables (8 x 16),
+// The computed rigid3 tables against the talk's tables (tests/data/seed-tables.json, read at run
+// time): every entry of the four product tables (4 x 256) and the eight unary tables (8 x 16),
 // 1152 in all. (The file's "source" line says "all 1088 entries agree"; the file itself holds
 // 1152, and this test checks every one of them.)
 //
