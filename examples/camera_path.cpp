@@ -46,7 +46,7 @@ struct pose {
   point<double> view;  // a direction (w = 0), unit length
 };
 pose look(const motor<double>& q) {
-  return {rga::unitize(rga::transform(q, point<double>{0, 0, 0})), rga::transform(q, point<double>{1, 0, 0, 0})};
+  return {rga::euclidean(rga::transform(q, point<double>{0, 0, 0})), rga::transform(q, point<double>{1, 0, 0, 0})};
 }
 double gap(const point<double>& a, const point<double>& b) { return rga::distance(a, b).value(); }
 

@@ -46,7 +46,7 @@ result run(int n) {
   // Where the point goes, and where it should go: back to itself plus n advances along the unit
   // direction of the axis.
   const point<T> p{T(3), T(-1), T(2)};
-  const point<T> moved = rga::unitize(rga::transform(q, p));
+  const point<T> moved = rga::euclidean(rga::transform(q, p));
   const T advance = T(n) * step_advance;
   const T inv_len = T(1) / sqrt(T(3));
   const point<T> expected{p.x + advance * inv_len, p.y + advance * inv_len, p.z + advance * inv_len};

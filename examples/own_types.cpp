@@ -51,10 +51,10 @@ int main() {
   out << "a ^ b ^ c         = " << abc << '\n';
 
   // Meet with the plane y = 1/2: a point<float>; back into a Vec4 with value_cast (an adapted
-  // struct has no converting constructor of its own), unitized by hand. A Vec4 prints like any value.
+  // struct has no converting constructor of its own), with weight +1 by euclidean. A Vec4 prints like any value.
   const point<float> m = antiwedge(plane<float>{0, 1, 0, -0.5f}, ab);
   out << "meet with y = 1/2 = " << m << '\n';
-  const Vec4 mv = value_cast<Vec4>(m / m.w);
+  const Vec4 mv = value_cast<Vec4>(euclidean(m));
   out << "as a Vec4         = " << mv << " (x = " << mv.x << ", w = " << mv.w << ")\n";
 
   // The new type: the line through the origin in direction d is o ^ d, and a direction is a point

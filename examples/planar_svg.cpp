@@ -38,8 +38,9 @@ std::string fmt(double v) {
   std::snprintf(buf, sizeof buf, "%.2f", v);
   return buf;
 }
-std::string sx(const point& p) { return fmt((p.x / p.w - xmin) * unit); }
-std::string sy(const point& p) { return fmt((ymax - p.y / p.w) * unit); }
+// Positions are read with euclidean (weight +1): a flector's images have weight −1.
+std::string sx(const point& p) { return fmt((euclidean(p).x - xmin) * unit); }
+std::string sy(const point& p) { return fmt((ymax - euclidean(p).y) * unit); }
 
 struct svg {
   std::ostringstream body;
@@ -56,7 +57,7 @@ struct svg {
     for (const line& b : border) {
       const point m = l & b;
       if (std::abs(m.w) < 1e-12) continue;  // parallel to that border
-      const double x = m.x / m.w, y = m.y / m.w;
+      const double x = euclidean(m).x, y = euclidean(m).y;
       if (x >= xmin - 1e-9 && x <= xmax + 1e-9 && y >= ymin - 1e-9 && y <= ymax + 1e-9) hits.push_back(m);
     }
     if (hits.size() < 2) return;
@@ -132,7 +133,7 @@ int main(int argc, char** argv) {
   pic.polygon(flag, "fill:#f2b134;fill-opacity:0.9;stroke:#8a5a00;stroke-width:2");
 
   // Its mirror image in ab: the flector is the unitized line (weights of the images are −1, so
-  // positions are read as x/w, y/w).
+  // positions are read with euclidean).
   const flector mirror = flector::reflection(ab);
   const std::vector<point> mirrored = moved(mirror, flag);
   pic.polygon(mirrored, "fill:#3a6ea5;fill-opacity:0.35;stroke:#3a6ea5;stroke-width:2");

@@ -73,7 +73,7 @@ int main() {
   const auto side = [&](const line<double>& edge) { return rga::coefficient<15>(ray ^ edge); };  // e1234
   const double s1 = side(pa ^ pb), s2 = side(pb ^ pc), s3 = side(pc ^ pa);
   const bool inside = (s1 > 0 && s2 > 0 && s3 > 0) || (s1 < 0 && s2 < 0 && s3 < 0);
-  const point<double> on_triangle = rga::unitize((pa ^ pb ^ pc) & ray);  // meet with the triangle's plane
+  const point<double> on_triangle = rga::euclidean((pa ^ pb ^ pc) & ray);  // meet with the triangle's plane
   // (Like the plane test, this is about the line; the ray also needs the hit in front, t > 0.)
   std::printf("2. ray-triangle: edge signs %+.4f %+.4f %+.4f -> %s\n", s1, s2, s3, inside ? "inside" : "outside");
   // Vectors: Möller–Trumbore, barycentric (u, v) and the ray parameter.
@@ -96,8 +96,8 @@ int main() {
   // contains the common perpendicular, so it meets l in l's closest point; and the other way round.
   const plane<double> h_l = l ^ rga::attitude(k);
   const plane<double> h_k = k ^ rga::attitude(l);
-  const point<double> on_l = rga::unitize(l & rga::weight_expansion(k, h_l));
-  const point<double> on_k = rga::unitize(k & rga::weight_expansion(l, h_k));
+  const point<double> on_l = rga::euclidean(l & rga::weight_expansion(k, h_l));
+  const point<double> on_k = rga::euclidean(k & rga::weight_expansion(l, h_k));
   const line<double> perpendicular = on_k ^ on_l;  // the common perpendicular
   std::printf("3. skew lines: common perpendicular ");
   std::cout << perpendicular << '\n';

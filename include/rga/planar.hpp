@@ -71,6 +71,7 @@ using rga::operator<<;
 // norms (ops/norm.hpp)
 using rga::bulk_norm;
 using rga::bulk_norm_squared;
+using rga::euclidean;
 using rga::geometric_norm;
 using rga::unitize;
 using rga::weight_norm;

@@ -2,6 +2,8 @@
 // the geometric norm as a magnitude (bulk + weight), and unitize(a) = a / weight norm.
 #pragma once
 
+#include <limits>
+
 #include "../core/arithmetic.hpp"
 #include "../core/math.hpp"
 #include "../core/precondition.hpp"
@@ -65,6 +67,77 @@ constexpr auto unitize(const A& a) {
   const T w = math::sqrt(weight_norm_squared(a));
   expects<precondition::unitize_needs_nonzero_weight>(!(w == T(0)));
   return detail::map_coefficients<T>(a, [&](const T& c) { return T(c / w); });
+}
+
+// ---- euclidean: the point with weight +1 ----
+// unitize keeps the sign of the weight (|w| = 1, as the talk defines â), so unitize(g & l) is a
+// point with w = -1 about half the time and its x y z are the negated position. euclidean divides
+// by w itself: (x/w, y/w, z/w, 1), whose x y z are the position whatever the sign.
+
+namespace precondition {
+struct euclidean_needs_nonzero_weight {
+  static constexpr const char* what = "rga::euclidean: the point has weight w = 0 (a point at infinity, a direction)";
+};
+}  // namespace precondition
+
+namespace detail {
+// The vectors (grade 1) of Alg: the shape of a point.
+template <class Alg>
+constexpr shape_t vector_shape() {
+  shape_t s = 0;
+  for (std::size_t i = 0; i < blade_count<Alg>; ++i)
+    if (grade<Alg>(i) == 1) s |= shape_t{1} << i;
+  return s;
+}
+// The basis index of the projective vector (metric 0): a point's weight; blade_count if the
+// metric has no zero or more than one (no rigid algebra: euclidean refuses it).
+template <class Alg>
+constexpr std::size_t projective_vector() {
+  std::size_t found = blade_count<Alg>, zeros = 0;
+  for (std::size_t v = 0; v < Alg::dim; ++v)
+    if (Alg::metric[v] == 0) {
+      ++zeros;
+      found = Alg::basis.index_of_mask[std::uint32_t{1} << v];
+    }
+  return zeros == 1 ? found : blade_count<Alg>;
+}
+}  // namespace detail
+
+// The same point with weight +1: (x/w, y/w, z/w, 1) in 3D, (x/w, y/w, 1) in rga::planar; the
+// result is the algebra's point type. Takes any value or expression whose shape is a point's
+// (or part of one that holds the weight blade). Precondition: w != 0 (not a point at infinity).
+template <operand P>
+constexpr auto euclidean(const P& p) {
+  if constexpr (expression<P>) {
+    return euclidean(eval_keep<~shape_t{0}>(p));
+  } else {
+    using Alg = algebra_of<P>;
+    using T = scalar_of<P>;
+    constexpr std::size_t wi = detail::projective_vector<Alg>();
+    static_assert(wi != blade_count<Alg>,
+                  "rga::euclidean: the algebra has no single projective vector (metric 0), so a point has no weight");
+    constexpr shape_t point_shape = detail::vector_shape<Alg>();
+    static_assert((shape_of<P> & ~point_shape) == 0,
+                  "rga::euclidean takes a point (a vector: x e1 + y e2 + z e3 + w e4 in 3D, x e1 + y e2 + w e3 in 2D); "
+                  "this value has blades of other grades");
+    static_assert(has_blade(shape_of<P>, wi),
+                  "rga::euclidean: this shape has no weight blade (e4 in 3D, e3 in 2D): it is always a point at "
+                  "infinity, which has no euclidean position");
+    const T w = coefficient<wi>(p);
+    expects<precondition::euclidean_needs_nonzero_weight>(!(w == T(0)));
+    const auto d = to_dense(p);
+    std::array<T, shape_size(point_shape)> c{};
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      const std::size_t b = blade_at(point_shape, k);
+      // w itself becomes 1 exactly (not w / w, which a rounding or symbolic scalar may not give).
+      c[k] = b == wi ? T(1) : T(d[b] / w);
+    }
+    // w = 0 in a release build: every coordinate NaN (x / 0 alone would give a finite 0 or ±Inf).
+    if constexpr (std::numeric_limits<T>::has_quiet_NaN)
+      if (w == T(0))
+        for (auto& x : c) x = std::numeric_limits<T>::quiet_NaN();
+    return make_result<Alg, T, point_shape>(c);
+  }
 }
 
 }  // namespace rga
