@@ -66,10 +66,11 @@ result run(int n) {
           static_cast<double>(displacement_error)};
 }
 
-// (x, y, z) of a unit point. (rga's own printing writes 0.42e2 for 0.42 e2, which reads like
-// an exponent at this many digits.)
+// A point as its position (x, y, z), read with euclidean: three numbers of 17 digits line up
+// better as a tuple than as rga's 0.42 e1 + ... form.
 std::ostream& operator<<(std::ostream& out, const rga::point<double>& p) {
-  return out << '(' << p.x / p.w << ", " << p.y / p.w << ", " << p.z / p.w << ')';
+  const rga::point<double> e = rga::euclidean(p);
+  return out << '(' << e.x << ", " << e.y << ", " << e.z << ')';
 }
 
 int main() {

@@ -5,10 +5,10 @@
 // Output (checked at the end; the example fails if any line differs):
 //   a ^ b             = -e41 + e42 + e12
 //   a ^ b ^ c         = e423 + e431 + e412 - e321
-//   meet with y = 1/2 = -0.5e1 - 0.5e2 - e4
-//   as a Vec4         = 0.5e1 + 0.5e2 + e4 (x = 0.5, w = 1)
-//   o ^ d             = 2e43
-//   d as a point      = 2e3
+//   meet with y = 1/2 = -0.5 e1 - 0.5 e2 - e4
+//   as a Vec4         = 0.5 e1 + 0.5 e2 + e4 (x = 0.5, w = 1)
+//   o ^ d             = 2 e43
+//   d as a point      = 2 e3
 //   members of a      = x:1 y:0 z:0 w:1
 #include <rga/rga.hpp>
 
@@ -74,10 +74,10 @@ int main() {
   const std::string expected =
       "a ^ b             = -e41 + e42 + e12\n"
       "a ^ b ^ c         = e423 + e431 + e412 - e321\n"
-      "meet with y = 1/2 = -0.5e1 - 0.5e2 - e4\n"
-      "as a Vec4         = 0.5e1 + 0.5e2 + e4 (x = 0.5, w = 1)\n"
-      "o ^ d             = 2e43\n"
-      "d as a point      = 2e3\n"
+      "meet with y = 1/2 = -0.5 e1 - 0.5 e2 - e4\n"
+      "as a Vec4         = 0.5 e1 + 0.5 e2 + e4 (x = 0.5, w = 1)\n"
+      "o ^ d             = 2 e43\n"
+      "d as a point      = 2 e3\n"
       "members of a      = x:1 y:0 z:0 w:1\n";
   if (out.str() != expected) {
     std::cerr << "own_types: unexpected output; expected\n" << expected;

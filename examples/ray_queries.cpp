@@ -27,7 +27,10 @@ double length(vec a) { return std::sqrt(dot(a, a)); }
 
 point<double> to_point(vec v) { return {v.x, v.y, v.z}; }   // w = 1: a finite point
 point<double> to_direction(vec v) { return {v.x, v.y, v.z, 0.0}; }  // w = 0: a point at infinity
-vec to_vec(const point<double>& p) { return {p.x / p.w, p.y / p.w, p.z / p.w}; }  // dehomogenize
+vec to_vec(const point<double>& p) {  // the position: euclidean gives the point with w = +1
+  const point<double> e = rga::euclidean(p);
+  return {e.x, e.y, e.z};
+}
 
 int failures = 0;
 void check(const char* what, double got, double want) {
@@ -55,7 +58,7 @@ int main() {
   const plane<double> g{n.x, n.y, n.z, w};
   const point<double> hit = g & ray;  // g ∨ l: homogeneous, weight ≠ 0 unless the ray is parallel to g
   std::printf("1. ray-plane: the meet g v l = ");
-  std::cout << hit << '\n';
+  std::cout << hit << "\n  its position, euclidean(hit) = " << rga::euclidean(hit) << '\n';
   // Vectors: o + t d with n·(o + t d) + w = 0.
   const double t = -(dot(n, o) + w) / dot(n, d);
   check("hit point", to_vec(hit), o + t * d);

@@ -751,5 +751,5 @@ TEST_CASE("planar: named types print in Lengyel's notation", "[planar][print]") 
   std::ostringstream os;
   os << pl::point<int>{1, -2} << " | " << pl::line<int>{3, 0, -1} << " | " << pl::motor<int>::identity() << " | "
      << pl::flector<int>{0, 1, 0, -2};
-  CHECK(os.str() == "e1 - 2e2 + e3 | 3e23 - e12 | e123 | -2 + e31");
+  CHECK(os.str() == "e1 - 2 e2 + e3 | 3 e23 - e12 | e123 | -2 + e31");
 }

@@ -349,15 +349,15 @@ TEST_CASE("blade_indices: the shape, reflected", "[reflect]") {
 
 TEST_CASE("printing in Lengyel's notation", "[reflect][print]") {
   using namespace rga;
-  CHECK(str(3.0 * e41 + 4.0 * e42 - 12.0 * e23) == "3e41 + 4e42 - 12e23");
-  CHECK(str(line<double>{3, 4, 0, -12, 0, 0}) == "3e41 + 4e42 - 12e23");
-  CHECK(str(line<double>{-3, 4, 0, -12, 0, 0}) == "-3e41 + 4e42 - 12e23");
-  CHECK(str(point<double>{1, 2, 3}) == "e1 + 2e2 + 3e3 + e4");
-  CHECK(str(point<double>{-1, 0, 0.5, 0}) == "-e1 + 0.5e3");
+  CHECK(str(3.0 * e41 + 4.0 * e42 - 12.0 * e23) == "3 e41 + 4 e42 - 12 e23");
+  CHECK(str(line<double>{3, 4, 0, -12, 0, 0}) == "3 e41 + 4 e42 - 12 e23");
+  CHECK(str(line<double>{-3, 4, 0, -12, 0, 0}) == "-3 e41 + 4 e42 - 12 e23");
+  CHECK(str(point<double>{1, 2, 3}) == "e1 + 2 e2 + 3 e3 + e4");
+  CHECK(str(point<double>{-1, 0, 0.5, 0}) == "-e1 + 0.5 e3");
   CHECK(str(motor<double>::identity()) == "e1234");
   CHECK(str(e1234) == "e1234");
   CHECK(str(-e1234) == "-e1234");
-  CHECK(str(0.5 * e1234) == "0.5e1234");
+  CHECK(str(0.5 * e1234) == "0.5 e1234");
   // Zero: a zero value of any shape and the empty shape.
   CHECK(str(point<double>{}) == "0");
   CHECK(str(motor<double>{}) == "0");
@@ -368,13 +368,13 @@ TEST_CASE("printing in Lengyel's notation", "[reflect][print]") {
   CHECK(str(magnitude<double>{2.5, 0}) == "2.5");
   CHECK(str(magnitude<double>{-2, 1}) == "-2 + e1234");
   CHECK(str(motor<double>{0, 0, 1, 1, 0, 0, 0, -0.5}) == "-0.5 + e43 + e1234");
-  CHECK(str(motor<int>{1, 0, 0, 2, 0, 0, -3, 4}) == "4 + e41 - 3e12 + 2e1234");
+  CHECK(str(motor<int>{1, 0, 0, 2, 0, 0, -3, 4}) == "4 + e41 - 3 e12 + 2 e1234");
   // User types print the same way.
-  CHECK(str(Vec4{1, -2, 0, 0.5f}) == "e1 - 2e2 + 0.5e4");
-  CHECK(str(user::direction<int>{0, -1, 7}) == "-e2 + 7e3");
+  CHECK(str(Vec4{1, -2, 0, 0.5f}) == "e1 - 2 e2 + 0.5 e4");
+  CHECK(str(user::direction<int>{0, -1, 7}) == "-e2 + 7 e3");
   CHECK(str(user::rotor<double>{0, 0, 1, 1}) == "e43 + e1234");
   // The stream's format is kept.
   std::ostringstream os;
   os << std::setprecision(3) << (1.0 / 3.0) * e1 - (2.0 / 3.0) * e4;
-  CHECK(os.str() == "0.333e1 - 0.667e4");
+  CHECK(os.str() == "0.333 e1 - 0.667 e4");
 }

@@ -1,4 +1,6 @@
-// Printing in Lengyel's notation: 3e41 + 4e42 - 12e23, e1234 for a unit antiscalar, 0 for zero.
+// Printing in Lengyel's notation with a space between a coefficient and its blade:
+// 3 e41 + 4 e42 - 12 e23, 2.5 e1 (never 2.5e1, which reads as 25), e1234 for a unit antiscalar,
+// 1e-07 e41 for an exponent, nan e1 and inf e4 for non-finite coefficients, 0 for zero.
 //
 // The operators are templates on the stream's traits, so this header needs only the stream
 // declarations (<iosfwd>): the stream classes are complete wherever a stream is printed to (the
@@ -34,27 +36,44 @@ struct captured_text : std::basic_streambuf<char, Traits> {
   }
 };
 
+// Whether a coefficient's text needs parentheses to stay one term: a space, or a sign that is
+// not an exponent's (a custom scalar printing "a + b", a locale's digit grouping). A number alone,
+// exponent and "inf" / "nan" included, never does: the space before the blade ends it.
+constexpr bool needs_parentheses(std::string_view n) {
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (n[i] == ' ') return true;
+    if ((n[i] == '+' || n[i] == '-') && i > 0 && n[i - 1] != 'e' && n[i - 1] != 'E') return true;
+  }
+  return false;
+}
+
 template <class Traits, class T>
 void print_term(std::basic_ostream<char, Traits>& os, const T& c, std::string_view blade, bool first) {
   // The number is formatted as os would format it (flags, precision, locale), on its own.
   captured_text<Traits> buffer;
   std::basic_ostream<char, Traits> num(&buffer);
   num.copyfmt(os);
-  const bool negative = c < T(0);
+  bool negative = c < T(0);
   num << (negative ? T(-c) : c);
   std::basic_string<char, Traits> n = std::move(buffer.text);
-  // An exponent or a non-finite value would run into the blade name: 1e-07e41 reads (1e-07)e41.
-  if (blade != "1" && n.find_first_not_of("0123456789.") != n.npos) n = "(" + n + ")";
+  // A NaN with its sign bit set formats as "-nan": the sign goes where the other signs go.
+  if (!negative && !n.empty() && n[0] == '-') {
+    negative = true;
+    n.erase(0, 1);
+  }
+  if (needs_parentheses(std::string_view(n.data(), n.size()))) n = "(" + n + ")";
   if (first)
     os << (negative ? "-" : "");
   else
     os << (negative ? " - " : " + ");
+  // A space between the coefficient and its blade, so that 2.5 e1 never reads as 25: an
+  // exponent stays inside its number (1e-07 e41), and a unit coefficient is the blade alone.
   if (blade == "1")
     os << n;
   else if (n == "1")
     os << blade;
   else
-    os << n << blade;
+    os << n << ' ' << blade;
 }
 }  // namespace detail
 
