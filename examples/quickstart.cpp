@@ -4,9 +4,9 @@
 
 int main() {
   using namespace rga;
-  const point<double> p{1, 2, 3}, q{4, 6, 3};        // unit points (w = 1)
-  const line<double> l = wedge(p, q);                // the line through them: p ∧ q
-  const plane<double> g{0, -1, 0, 4};                // the plane y = 4, facing -y
+  const point<double> p{1, 2, 3}, q{4, 6, 3};          // unit points (w = 1)
+  const line<double> l = wedge(p, q);                  // the line through them: p ∧ q
+  const plane<double> g{0, -1, 0, 4};                  // the plane y = 4, facing -y
   const point<double> x = euclidean(antiwedge(g, l));  // where they meet: g ∨ l, weight 1
   const auto d = distance(point<double>{0, 0, 0}, l);  // a magnitude: bulk / weight
   std::cout << "l = " << l << "\nl meets g at " << x << "\n";
