@@ -178,4 +178,12 @@ TEST_CASE("the printed form of exponents and non-finite coefficients", "[print]"
   CHECK(str(point<double>{-nan, 0, 0, 1}) == "-nan e1 + e4");
   CHECK(str(magnitude<double>{1e-300, -1}) == "1e-300 - e1234");
   CHECK(str(planar::point<double>{0.5, -1e10, 1}) == "0.5 e1 - 1e+10 e2 + e3");
+  std::ostringstream hex;
+  hex << std::hexfloat << 12.0 * e1;
+  CHECK(hex.str() == "0x1.8p+3 e1");
+  // The rule for a coefficient text that is not one number (a custom scalar printing a sum).
+  STATIC_REQUIRE(rga::detail::needs_parentheses("a + b"));
+  STATIC_REQUIRE(rga::detail::needs_parentheses("1-2"));
+  STATIC_REQUIRE(!rga::detail::needs_parentheses("1e-07"));
+  STATIC_REQUIRE(!rga::detail::needs_parentheses("-nan"));
 }

@@ -42,7 +42,8 @@ struct captured_text : std::basic_streambuf<char, Traits> {
 constexpr bool needs_parentheses(std::string_view n) {
   for (std::size_t i = 0; i < n.size(); ++i) {
     if (n[i] == ' ') return true;
-    if ((n[i] == '+' || n[i] == '-') && i > 0 && n[i - 1] != 'e' && n[i - 1] != 'E') return true;
+    const bool exponent_sign = i > 0 && (n[i - 1] == 'e' || n[i - 1] == 'E' || n[i - 1] == 'p' || n[i - 1] == 'P');
+    if ((n[i] == '+' || n[i] == '-') && i > 0 && !exponent_sign) return true;  // p: std::hexfloat
   }
   return false;
 }
