@@ -46,7 +46,7 @@ result run(int n) {
   // Where the point goes, and where it should go: back to itself plus n advances along the unit
   // direction of the axis.
   const point<T> p{T(3), T(-1), T(2)};
-  const point<T> moved = rga::unitize(rga::transform(q, p));
+  const point<T> moved = rga::euclidean(rga::transform(q, p));
   const T advance = T(n) * step_advance;
   const T inv_len = T(1) / sqrt(T(3));
   const point<T> expected{p.x + advance * inv_len, p.y + advance * inv_len, p.z + advance * inv_len};
@@ -66,10 +66,11 @@ result run(int n) {
           static_cast<double>(displacement_error)};
 }
 
-// (x, y, z) of a unit point. (rga's own printing writes 0.42e2 for 0.42 e2, which reads like
-// an exponent at this many digits.)
+// A point as its position (x, y, z), read with euclidean: three numbers of 17 digits line up
+// better as a tuple than as rga's 0.42 e1 + ... form.
 std::ostream& operator<<(std::ostream& out, const rga::point<double>& p) {
-  return out << '(' << p.x / p.w << ", " << p.y / p.w << ", " << p.z / p.w << ')';
+  const rga::point<double> e = rga::euclidean(p);
+  return out << '(' << e.x << ", " << e.y << ", " << e.z << ')';
 }
 
 int main() {

@@ -5,10 +5,10 @@
 // Output (checked at the end; the example fails if any line differs):
 //   a ^ b             = -e41 + e42 + e12
 //   a ^ b ^ c         = e423 + e431 + e412 - e321
-//   meet with y = 1/2 = -0.5e1 - 0.5e2 - e4
-//   as a Vec4         = 0.5e1 + 0.5e2 + e4 (x = 0.5, w = 1)
-//   o ^ d             = 2e43
-//   d as a point      = 2e3
+//   meet with y = 1/2 = -0.5 e1 - 0.5 e2 - e4
+//   as a Vec4         = 0.5 e1 + 0.5 e2 + e4 (x = 0.5, w = 1)
+//   o ^ d             = 2 e43
+//   d as a point      = 2 e3
 //   members of a      = x:1 y:0 z:0 w:1
 #include <rga/rga.hpp>
 
@@ -51,10 +51,10 @@ int main() {
   out << "a ^ b ^ c         = " << abc << '\n';
 
   // Meet with the plane y = 1/2: a point<float>; back into a Vec4 with value_cast (an adapted
-  // struct has no converting constructor of its own), unitized by hand. A Vec4 prints like any value.
+  // struct has no converting constructor of its own), with weight +1 by euclidean. A Vec4 prints like any value.
   const point<float> m = antiwedge(plane<float>{0, 1, 0, -0.5f}, ab);
   out << "meet with y = 1/2 = " << m << '\n';
-  const Vec4 mv = value_cast<Vec4>(m / m.w);
+  const Vec4 mv = value_cast<Vec4>(euclidean(m));
   out << "as a Vec4         = " << mv << " (x = " << mv.x << ", w = " << mv.w << ")\n";
 
   // The new type: the line through the origin in direction d is o ^ d, and a direction is a point
@@ -74,10 +74,10 @@ int main() {
   const std::string expected =
       "a ^ b             = -e41 + e42 + e12\n"
       "a ^ b ^ c         = e423 + e431 + e412 - e321\n"
-      "meet with y = 1/2 = -0.5e1 - 0.5e2 - e4\n"
-      "as a Vec4         = 0.5e1 + 0.5e2 + e4 (x = 0.5, w = 1)\n"
-      "o ^ d             = 2e43\n"
-      "d as a point      = 2e3\n"
+      "meet with y = 1/2 = -0.5 e1 - 0.5 e2 - e4\n"
+      "as a Vec4         = 0.5 e1 + 0.5 e2 + e4 (x = 0.5, w = 1)\n"
+      "o ^ d             = 2 e43\n"
+      "d as a point      = 2 e3\n"
       "members of a      = x:1 y:0 z:0 w:1\n";
   if (out.str() != expected) {
     std::cerr << "own_types: unexpected output; expected\n" << expected;
