@@ -13,6 +13,7 @@
 #include "ops/projection.hpp"
 #include "ops/screw.hpp"
 #include "ops/transform.hpp"
+#include "reflect/adapt.hpp"
 #include "reflect/components.hpp"
 #include "reflect/describe.hpp"
 #include "reflect/hana.hpp"

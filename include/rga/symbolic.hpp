@@ -297,7 +297,9 @@ X symbolic_value(std::string_view prefix) {
   const std::string p = std::string(prefix) + ".";
   if constexpr (named_type<X>) {
     using D = named_description<X>;
-    for (std::size_t k = 0; k < D::names.size(); ++k) x.*(D::members()[k]) = symbolic(p + std::string(D::names[k]));
+    [&]<std::size_t... K>(std::index_sequence<K...>) {
+      ((detail::member_ref<D, K>(x) = symbolic(p + std::string(D::names[K]))), ...);
+    }(std::make_index_sequence<D::names.size()>{});
   } else {
     constexpr shape_t s = shape_of<X>;
     [&]<std::size_t... K>(std::index_sequence<K...>) {

@@ -16,7 +16,9 @@ constexpr void for_each_component(const X& x, F&& f) {
   using S = std::remove_cvref_t<X>;
   if constexpr (named_type<S>) {
     using D = named_description<S>;
-    for (std::size_t k = 0; k < D::names.size(); ++k) f(D::names[k], D::blades[k], x.*(D::members()[k]));
+    [&]<std::size_t... K>(std::index_sequence<K...>) {
+      (f(D::names[K], D::blades[K], detail::member_ref<D, K>(x)), ...);
+    }(std::make_index_sequence<D::names.size()>{});
   } else {
     constexpr shape_t s = shape_of<X>;
     [&]<std::size_t... K>(std::index_sequence<K...>) {

@@ -16,6 +16,7 @@
 #include <array>
 #include <cstddef>
 #include <string_view>
+#include <tuple>
 #include <type_traits>
 
 #include "../core/multivector.hpp"
@@ -35,6 +36,31 @@ template <class S>
 concept named_type = requires { typename named_description<std::remove_cvref_t<S>>::algebra_type; };
 
 namespace detail {
+
+// A description reaches its members by member pointers (RGA_COMPONENTS: members()) or, for
+// RGA_ADAPT, which also takes nested members (pose.position.x, which no member pointer can
+// name), by one accessor lambda per member (accessors(), a std::tuple).
+template <class D>
+concept described_by_accessors = requires { D::accessors(); };
+
+// Member K (declaration order) of s, by reference.
+template <class D, std::size_t K, class S>
+constexpr auto& member_ref(S& s) {
+  if constexpr (described_by_accessors<D>)
+    return std::get<K>(D::accessors())(s);
+  else
+    return s.*(D::members()[K]);
+}
+
+// The vector blades of an algebra: those of non-zero square (e1 e2 e3) and the projective ones
+// (square zero: e4 in rigid3, e3 in rigid2).
+template <class Alg>
+constexpr shape_t vector_blades(bool projective) {
+  shape_t s = 0;
+  for (std::size_t v = 0; v < Alg::dim; ++v)
+    if ((Alg::metric[v] == 0) == projective) s |= shape_t{1} << Alg::basis.index_of_mask[std::uint32_t{1} << v];
+  return s;
+}
 
 template <char... Name>
 struct unknown_blade_name_in_named_type {
@@ -91,6 +117,26 @@ struct named_layout {
   static constexpr shape_t shape = data.shape;
   static_assert(!names_valid || shape_size(shape) == n, "rga: a named type declares the same blade twice");
 
+  // An adapted x, y, z (the Euclidean vector blades, no weight) is a direction, which translations
+  // leave alone: almost never what a struct Vec3 { x, y, z } means, so it must be said.
+  static constexpr bool is_bare_direction =
+      shape == vector_blades<Alg>(false) && vector_blades<Alg>(true) != 0 && described_by_accessors<D>;
+  static_assert(!is_bare_direction || requires { D::explicit_direction; },
+                "rga: RGA_ADAPT of the Euclidean coordinates alone (x e1, y e2, z e3) would be a direction (w = 0, "
+                "untouched by translations): write RGA_ADAPT_POINT for a point with w = 1, or RGA_ADAPT_DIRECTION "
+                "for a direction");
+
+  // Every member has the description's scalar type (an accessor returns a reference to it).
+  static constexpr bool scalars_match = [] {
+    if constexpr (described_by_accessors<D>)
+      return []<std::size_t... K>(std::index_sequence<K...>) {
+        return (std::is_same_v<decltype(member_ref<D, K>(std::declval<S&>())), typename D::scalar_type&> && ...);
+      }(std::make_index_sequence<n>{});
+    else
+      return true;
+  }();
+  static_assert(scalars_match, "rga: every member of an adapted type must have the type of its first member");
+
   // Storage slot (basis order) -> member (declaration order).
   static constexpr std::array<std::size_t, n> member_of_slot = data.member_of_slot;
 };
@@ -111,7 +157,23 @@ constexpr void convert_into(Target& target, const V& v) {
 }  // namespace detail
 
 template <class S>
-  requires named_type<S>
+  requires named_type<S> && detail::described_by_accessors<named_description<S>>
+struct value_traits<S> {
+  using D = named_description<S>;
+  using algebra_type = typename D::algebra_type;
+  using scalar_type = typename D::scalar_type;
+  static constexpr shape_t shape = detail::named_layout<S>::shape;
+  template <std::size_t Slot>
+  static constexpr const scalar_type& get(const S& s) {
+    return detail::member_ref<D, detail::named_layout<S>::member_of_slot[Slot]>(s);
+  }
+  template <std::size_t Slot>
+  static constexpr scalar_type& get(S& s) {
+    return detail::member_ref<D, detail::named_layout<S>::member_of_slot[Slot]>(s);
+  }
+};
+template <class S>
+  requires named_type<S> && (!detail::described_by_accessors<named_description<S>>)
 struct value_traits<S> {
   using D = named_description<S>;
   using algebra_type = typename D::algebra_type;
@@ -266,13 +328,36 @@ constexpr Target value_cast(const V& v) {
 // blades the type holds.
 #define RGA_COMPONENTS(Self, Alg, T, ...) RGA_DETAIL_COMPONENTS(Self, Alg, T, __VA_ARGS__)
 
-// At global namespace scope: describes an existing struct's members as blades, without changing it.
-#define RGA_ADAPT(Type, Alg, first, ...)                                                                      \
+#define RGA_DETAIL_ACCESSOR(data, elem) [](auto& rga_s) -> auto& { return rga_s.RGA_DETAIL_FIRST elem; }
+#define RGA_DETAIL_FIRST_SCALAR(Type, first) std::remove_cvref_t<decltype(std::declval<Type&>().RGA_DETAIL_FIRST first)>
+
+// An adapted type's description: members reached by accessors, so that a member may be nested
+// (pose.position.x). Extra: more declarations (the explicit-direction mark).
+#define RGA_DETAIL_ADAPT_DESCRIPTION(Template, Type, Alg, Extra, first, ...)                                  \
   template <>                                                                                                 \
-  struct rga::named_description<Type> {                                                                       \
-    RGA_DETAIL_DESCRIPTION(Type, Alg, std::remove_cvref_t<decltype(std::declval<Type&>().RGA_DETAIL_FIRST first)>, \
-                           first __VA_OPT__(, ) __VA_ARGS__)                                                  \
+  struct rga::Template<Type> {                                                                                \
+    using algebra_type = Alg;                                                                                 \
+    using scalar_type = RGA_DETAIL_FIRST_SCALAR(Type, first);                                                 \
+    static constexpr std::array<std::string_view, RGA_DETAIL_COUNT(first __VA_OPT__(, ) __VA_ARGS__)> names{  \
+        RGA_DETAIL_FOR_EACH(RGA_DETAIL_NAME, ~, RGA_DETAIL_COMMA, first __VA_OPT__(, ) __VA_ARGS__)};         \
+    static constexpr std::array<std::string_view, RGA_DETAIL_COUNT(first __VA_OPT__(, ) __VA_ARGS__)> blades{ \
+        RGA_DETAIL_FOR_EACH(RGA_DETAIL_BLADE, ~, RGA_DETAIL_COMMA, first __VA_OPT__(, ) __VA_ARGS__)};        \
+    static constexpr auto accessors() {                                                                       \
+      return std::tuple{RGA_DETAIL_FOR_EACH(RGA_DETAIL_ACCESSOR, ~, RGA_DETAIL_COMMA, first __VA_OPT__(, ) __VA_ARGS__)}; \
+    }                                                                                                         \
+    Extra                                                                                                     \
   };
+
+// At global namespace scope: describes an existing struct's members as blades, without changing it.
+// A member may be nested: (pose.position.x, e1). The Euclidean coordinates alone (x e1, y e2,
+// z e3 in rigid3) are refused: say RGA_ADAPT_POINT (w = 1) or RGA_ADAPT_DIRECTION (w = 0).
+#define RGA_ADAPT(Type, Alg, first, ...) RGA_DETAIL_ADAPT_DESCRIPTION(named_description, Type, Alg, , first, __VA_ARGS__)
+
+// The same for a struct that is meant as a direction (a point at infinity, w = 0): translations
+// do not move it.
+#define RGA_ADAPT_DIRECTION(Type, Alg, first, ...) \
+  RGA_DETAIL_ADAPT_DESCRIPTION(named_description, Type, Alg, static constexpr bool explicit_direction = true;, first, \
+                               __VA_ARGS__)
 
 // Makes every computed value of Template's shape a Template<T> (one named type per shape).
 #define RGA_RESULT_TYPE(Alg, Template)                                                                        \

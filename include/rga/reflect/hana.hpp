@@ -29,7 +29,7 @@ struct boost::hana::accessors_impl<S, boost::hana::when<rga::named_type<S> && !r
     return [&]<std::size_t... K>(std::index_sequence<K...>) {
       return boost::hana::make_tuple(boost::hana::make_pair(
           rga::detail::hana_member_key<S, K>(),
-          [](auto&& s) -> decltype(auto) { return static_cast<decltype(s)&&>(s).*(D::members()[K]); })...);
+          [](auto&& s) -> decltype(auto) { return rga::detail::member_ref<D, K>(s); })...);
     }(std::make_index_sequence<D::names.size()>{});
   }
 };
