@@ -109,6 +109,11 @@ endif()
 file(GLOB_RECURSE rga_headers CONFIGURE_DEPENDS
   RELATIVE "${PROJECT_SOURCE_DIR}/include"
   "${PROJECT_SOURCE_DIR}/include/rga/*.hpp")
+# rga/eigen.hpp needs Eigen (optional): its header test and tests/eigen/ only when Eigen is found.
+find_package(Eigen3 3.3 QUIET NO_MODULE)
+if(NOT TARGET Eigen3::Eigen)
+  list(REMOVE_ITEM rga_headers "rga/eigen.hpp")
+endif()
 set(rga_header_tus)
 foreach(hdr IN LISTS rga_headers)
   string(REGEX REPLACE "[/.]" "_" tu "${hdr}")
@@ -121,9 +126,18 @@ foreach(hdr IN LISTS rga_headers)
 endforeach()
 if(rga_header_tus)
   add_library(rga_header_tests OBJECT ${rga_header_tus})
-  target_link_libraries(rga_header_tests PRIVATE rga_test_support)
+  target_link_libraries(rga_header_tests PRIVATE rga_test_support $<TARGET_NAME_IF_EXISTS:Eigen3::Eigen>)
   rga_add_build_test(header_tests rga_header_tests)
   set_tests_properties(header_tests PROPERTIES LABELS header)
+endif()
+
+if(TARGET Eigen3::Eigen)
+  add_executable(test_eigen ${CMAKE_CURRENT_SOURCE_DIR}/eigen/test_eigen.cpp)
+  target_link_libraries(test_eigen PRIVATE rga_test_support rga_catch_main Eigen3::Eigen)
+  catch_discover_tests(test_eigen
+    TEST_PREFIX "test_eigen."
+    EXTRA_ARGS --warn NoTests
+    PROPERTIES LABELS unit)
 endif()
 
 # ---------------------------------------------------------------------------

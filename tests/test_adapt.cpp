@@ -8,6 +8,7 @@
 #define RGA_THROW_ON_PRECONDITION
 #include <catch2/catch.hpp>
 
+#include <rga/planar.hpp>
 #include <rga/rga.hpp>
 
 #include <array>
@@ -26,6 +27,11 @@ struct Vec3 {
   double x, y, z;
 };
 RGA_ADAPT_POINT(Vec3, rga::rigid3, (x, e1), (y, e2), (z, e3))
+
+struct Vec2 {
+  float x, y;
+};
+RGA_ADAPT_POINT(Vec2, rga::rigid2, (x, e1), (y, e2))
 
 struct Dir3 {
   double x, y, z;
@@ -151,8 +157,19 @@ TEST_CASE("an x, y, z struct adapted with RGA_ADAPT_POINT is a point of weight 1
   // Its join with another is a line, through both.
   const rga::line<double> l = rga::wedge(a, Vec3{4, 6, 3});
   CHECK(l == rga::line<double>(rga::wedge(point<double>(1, 2, 3), point<double>(4, 6, 3))));
-  // The projective blade is implied in 2D too.
-  static_assert(rga::shape_of<rga::rga_type_t<Vec3>> == rga::shape_of<point<double>>);
+  static_assert(std::is_same_v<rga::rga_type_t<Vec3>, point<double>>);
+}
+
+TEST_CASE("RGA_ADAPT_POINT in the plane: w = 1 on e3", "[adapt]") {
+  const Vec2 a{1, 2};
+  CHECK(rga::to_rga(a) == rga::planar::point<float>(1, 2, 1));
+  const auto moved = rga::transform(rga::planar::motor<float>::translation(3, -1), a);
+  static_assert(std::is_same_v<decltype(moved), const Vec2>);
+  CHECK(moved.x == 4);
+  CHECK(moved.y == 1);
+  const Vec2 b = rga::from_rga<Vec2>(rga::planar::point<float>(3, 6, 3));
+  CHECK(b.x == 1);
+  CHECK(b.y == 2);
 }
 
 TEST_CASE("a direction is explicit: RGA_ADAPT_DIRECTION, untouched by translations", "[adapt]") {

@@ -127,6 +127,77 @@ constexpr auto back_as(R&& r) {
     return V(static_cast<R&&>(r));
 }
 
+// The first named rigid3 type holding x's blades, for the functions that take named types: a
+// rotor-shaped value (an Eigen quaternion) as a motor. Anything else as it is. By value: x may
+// be the temporary that to_rga made.
+template <class X>
+constexpr auto as_named(const X& x) {
+  if constexpr (is_basic_multivector<X> && std::is_same_v<algebra_of<X>, rigid3>) {
+    using T = scalar_of<X>;
+    constexpr shape_t s = shape_of<X>;
+    if constexpr ((s & ~shape_of<point<T>>) == 0)
+      return point<T>(x);
+    else if constexpr ((s & ~shape_of<line<T>>) == 0)
+      return line<T>(x);
+    else if constexpr ((s & ~shape_of<plane<T>>) == 0)
+      return plane<T>(x);
+    else if constexpr ((s & ~shape_of<motor<T>>) == 0)
+      return motor<T>(x);
+    else if constexpr ((s & ~shape_of<flector<T>>) == 0)
+      return flector<T>(x);
+    else
+      return x;
+  } else {
+    return x;
+  }
+}
+template <class U>
+constexpr auto to_named(const U& u) {
+  return as_named(to_rga(u));
+}
+
+// For the functions whose result is a motion of the argument's kind (sqrt, interpolate, blend,
+// constrain): as back_as, and also into a user type whose rga type holds fewer blades than the
+// result (a quaternion from a motor: these functions of rotations about the origin are rotations
+// about the origin, so the other blades are zero).
+template <class... Us, class R>
+constexpr auto back_as_narrowed(R&& r) {
+  using V = std::remove_cvref_t<R>;
+  constexpr std::size_t n = sizeof...(Us);
+  constexpr auto fits = []<class U>(std::type_identity<U>) {
+    if constexpr (user_type<U>) {
+      using N = rga_type_t<U>;
+      return std::is_same_v<N, V> ||
+             (std::is_same_v<algebra_of<N>, algebra_of<V>> && std::is_same_v<scalar_of<N>, scalar_of<V>> &&
+              (shape_of<N> & ~shape_of<V>) == 0);
+    } else {
+      return false;
+    }
+  };
+  constexpr std::array<bool, n == 0 ? 1 : n> match{fits(std::type_identity<std::remove_cvref_t<Us>>{})...};
+  constexpr std::size_t k = [&] {
+    for (std::size_t i = 0; i < n; ++i)
+      if (match[i]) return i;
+    return n;
+  }();
+  if constexpr (k < n) {
+    using U = std::remove_cvref_t<std::tuple_element_t<k, std::tuple<Us...>>>;
+    using N = rga_type_t<U>;
+    if constexpr (std::is_same_v<N, V>) {
+      return from_rga<U>(r);
+    } else {
+      constexpr shape_t s = shape_of<N>;
+      N narrow{};
+      const auto d = to_dense(r);
+      [&]<std::size_t... K>(std::index_sequence<K...>) { ((set_slot<K>(narrow) = d[blades_of<s>.b[K]]), ...); }(
+          std::make_index_sequence<shape_size(s)>{});
+      return from_rga<U>(narrow);
+    }
+  } else {
+    return V(static_cast<R&&>(r));
+  }
+}
+
 // For RGA_ADAPT_POINT: the point type, and the copies in and out.
 template <class U>
 struct point_adapter {
@@ -199,14 +270,14 @@ template <class A, user_type U>
 template <value X, value U>
   requires(user_value<X> || user_value<U>)
 [[nodiscard]] constexpr auto transform(const X& x, const U& u) {
-  return detail::back_as<U>(transform(to_rga(x), to_rga(u)));
+  return detail::back_as<U>(transform(detail::to_named(x), to_rga(u)));
 }
 // A converted type on either side.
 template <class X, class U>
   requires(converted_type<X> || converted_type<U>) &&
-          requires(const X& x, const U& u) { transform(to_rga(x), to_rga(u)); }
+          requires(const X& x, const U& u) { transform(detail::to_named(x), to_rga(u)); }
 [[nodiscard]] constexpr auto transform(const X& x, const U& u) {
-  return detail::back_as<U>(transform(to_rga(x), to_rga(u)));
+  return detail::back_as<U>(transform(detail::to_named(x), to_rga(u)));
 }
 
 // Many items of a user type (a span of them) by one motor or flector: through the named type's
@@ -237,39 +308,40 @@ void transform(const X& x, std::span<U> in, std::span<U> out) {
 
 // The motion functions of ops/screw.hpp and constrain (ops/transform.hpp), whose arguments are
 // motors or lines: each with the same precondition as for the rga type.
-#define RGA_DETAIL_LIFT_UNARY(name)                                                   \
+#define RGA_DETAIL_LIFT_UNARY(name, back)                                             \
   template <user_type U>                                                              \
-    requires requires(const U& u) { name(to_rga(u)); }                                \
+    requires requires(const U& u) { name(detail::to_named(u)); }                      \
   [[nodiscard]] constexpr auto name(const U& u) {                                     \
-    return detail::back_as<U>(name(to_rga(u)));                                       \
-  }
-#define RGA_DETAIL_LIFT_BINARY(name)                                                  \
-  template <class A, class B>                                                         \
-    requires(user_type<A> || user_type<B>) &&                                         \
-            requires(const A& a, const B& b) { name(to_rga(a), to_rga(b)); }          \
-  [[nodiscard]] constexpr auto name(const A& a, const B& b) {                         \
-    return detail::back_as<A, B>(name(to_rga(a), to_rga(b)));                         \
+    return detail::back<U>(name(detail::to_named(u)));                                \
   }
 
-RGA_DETAIL_LIFT_UNARY(exp)
-RGA_DETAIL_LIFT_UNARY(log)
-RGA_DETAIL_LIFT_UNARY(sqrt)
-RGA_DETAIL_LIFT_UNARY(screw_parameters)
-RGA_DETAIL_LIFT_UNARY(constrain)
-RGA_DETAIL_LIFT_UNARY(to_matrix)
-RGA_DETAIL_LIFT_UNARY(to_inverse_matrix)
-RGA_DETAIL_LIFT_BINARY(line_to_line)
+RGA_DETAIL_LIFT_UNARY(exp, back_as)
+RGA_DETAIL_LIFT_UNARY(log, back_as)
+RGA_DETAIL_LIFT_UNARY(screw_parameters, back_as)
+RGA_DETAIL_LIFT_UNARY(to_matrix, back_as)
+RGA_DETAIL_LIFT_UNARY(to_inverse_matrix, back_as)
+RGA_DETAIL_LIFT_UNARY(sqrt, back_as_narrowed)
+RGA_DETAIL_LIFT_UNARY(constrain, back_as_narrowed)
+
+template <class A, class B>
+  requires(user_type<A> || user_type<B>) &&
+          requires(const A& a, const B& b) { line_to_line(detail::to_named(a), detail::to_named(b)); }
+[[nodiscard]] constexpr auto line_to_line(const A& a, const B& b) {
+  return line_to_line(detail::to_named(a), detail::to_named(b));
+}
 
 // interpolate, blend (t in the motors' scalar).
 template <class A, class B>
-  requires(user_type<A> || user_type<B>) && requires(const A& a, const B& b) { interpolate(to_rga(a), to_rga(b), 0.5); }
+  requires(user_type<A> || user_type<B>) &&
+          requires(const A& a, const B& b) { interpolate(detail::to_named(a), detail::to_named(b), 0.5); }
 [[nodiscard]] constexpr auto interpolate(const A& a, const B& b, scalar_of<rga_type_t<A>> t) {
-  return detail::back_as<A, B>(interpolate(to_rga(a), to_rga(b), t));
+  return detail::back_as_narrowed<A, B>(interpolate(detail::to_named(a), detail::to_named(b), t));
 }
 template <class A, class B>
-  requires(user_type<A> || user_type<B>) && requires(const A& a, const B& b) { blend(to_rga(a), to_rga(b), 0.5); }
+  requires(user_type<A> || user_type<B>) &&
+          requires(const A& a, const B& b) { blend(detail::to_named(a), detail::to_named(b), 0.5); }
 [[nodiscard]] constexpr auto blend(const A& a, const B& b, scalar_of<rga_type_t<A>> t) {
-  return detail::back_as<A, B>(blend(to_rga(a), to_rga(b), t));
+  return detail::back_as_narrowed<A, B>(blend(detail::to_named(a), detail::to_named(b), t));
 }
 
 // inverse: generic over values (ops/transform.hpp); for a user type the result comes back in it.
@@ -336,7 +408,6 @@ RGA_DETAIL_LIFT_CONVERTED_UNARY(antisupport)
 RGA_DETAIL_LIFT_CONVERTED_UNARY(to_dense)
 
 #undef RGA_DETAIL_LIFT_UNARY
-#undef RGA_DETAIL_LIFT_BINARY
 #undef RGA_DETAIL_LIFT_CONVERTED_UNARY
 #undef RGA_DETAIL_LIFT_CONVERTED_BINARY
 
