@@ -33,6 +33,11 @@ struct Vec2 {
 };
 RGA_ADAPT_POINT(Vec2, rga::rigid2, (x, e1), (y, e2))
 
+struct Mot2 {
+  double x, y, z, w;
+};
+RGA_ADAPT(Mot2, rga::rigid2, (x, e1), (y, e2), (z, e3), (w, e123))
+
 struct Dir3 {
   double x, y, z;
 };
@@ -170,6 +175,16 @@ TEST_CASE("RGA_ADAPT_POINT in the plane: w = 1 on e3", "[adapt]") {
   const Vec2 b = rga::from_rga<Vec2>(rga::planar::point<float>(3, 6, 3));
   CHECK(b.x == 1);
   CHECK(b.y == 2);
+
+  // A planar motor of the user's: rga::sqrt and rga::interpolate find rigid2's by ADL.
+  const rga::planar::motor<double> q = rga::planar::motor<double>::rotation(rga::planar::point<double>(1, 2), 1.1);
+  const Mot2 m = rga::value_cast<Mot2>(q);
+  const auto h = rga::sqrt(m);
+  static_assert(std::is_same_v<decltype(h), const Mot2>);
+  CHECK(rga::to_dense(h) == rga::to_dense(rga::planar::sqrt(q)));
+  const auto t = rga::interpolate(m, Mot2{0, 0, 0, 1}, 0.25);
+  static_assert(std::is_same_v<decltype(t), const Mot2>);
+  CHECK(rga::to_dense(t) == rga::to_dense(rga::planar::interpolate(q, rga::planar::motor<double>::identity(), 0.25)));
 }
 
 TEST_CASE("a direction is explicit: RGA_ADAPT_DIRECTION, untouched by translations", "[adapt]") {

@@ -23,6 +23,7 @@
 #include "ops/norm.hpp"
 #include "ops/projection.hpp"
 #include "ops/transform.hpp"
+#include "reflect/adapt.hpp"
 #include "reflect/components.hpp"
 #include "reflect/describe.hpp"
 #include "reflect/print.hpp"

@@ -14,6 +14,7 @@
 #include "ops/screw.hpp"
 #include "ops/transform.hpp"
 #include "reflect/adapt.hpp"
+#include "reflect/adapt_batch.hpp"
 #include "reflect/components.hpp"
 #include "reflect/describe.hpp"
 #include "reflect/hana.hpp"

@@ -32,10 +32,14 @@
 #include <type_traits>
 
 #include "../core/precondition.hpp"
-#include "../ops/batch.hpp"
-#include "../ops/matrix.hpp"
-#include "../ops/screw.hpp"
+#include "../core/products.hpp"
+#include "../expr/sandwich.hpp"
+#include "../ops/interior.hpp"
+#include "../ops/measure.hpp"
+#include "../ops/norm.hpp"
+#include "../ops/projection.hpp"
 #include "../ops/transform.hpp"
+#include "../rigid3/types.hpp"
 #include "describe.hpp"
 
 namespace rga {
@@ -280,34 +284,9 @@ template <class X, class U>
   return detail::back_as<U>(transform(detail::to_named(x), to_rga(u)));
 }
 
-// Many items of a user type (a span of them) by one motor or flector: through the named type's
-// batch, a block of items at a time (converted in, moved, converted back; in place allowed).
-// Precondition: in and out have the same size; rga_type_t<U> is a point, line or plane of
-// scalar_of<X>.
-template <value X, user_type U>
-  requires rigid_operator<X> && (std::is_same_v<rga_type_t<U>, point<scalar_of<X>>> ||
-                                 std::is_same_v<rga_type_t<U>, line<scalar_of<X>>> ||
-                                 std::is_same_v<rga_type_t<U>, plane<scalar_of<X>>>)
-void transform(const X& x, std::span<const U> in, std::span<U> out) {
-  expects<precondition::batch_sizes_must_match>(in.size() == out.size());
-  using R = rga_type_t<U>;
-  constexpr std::size_t block = 128;
-  std::array<R, block> buffer;
-  for (std::size_t i = 0; i < in.size(); i += block) {
-    const std::size_t m = in.size() - i < block ? in.size() - i : block;
-    for (std::size_t k = 0; k < m; ++k) buffer[k] = to_rga(in[i + k]);
-    transform(x, std::span<const R>(buffer.data(), m), std::span<R>(buffer.data(), m));
-    for (std::size_t k = 0; k < m; ++k) out[i + k] = from_rga<U>(buffer[k]);
-  }
-}
-template <value X, user_type U>
-  requires rigid_operator<X>
-void transform(const X& x, std::span<U> in, std::span<U> out) {
-  transform(x, std::span<const U>(in), out);
-}
-
-// The motion functions of ops/screw.hpp and constrain (ops/transform.hpp), whose arguments are
-// motors or lines: each with the same precondition as for the rga type.
+// The motion functions (ops/screw.hpp, ops/matrix.hpp, constrain; in 2D rigid2/motion.hpp, found
+// by argument-dependent lookup), whose arguments are motors or lines: each with the same
+// precondition as for the rga type.
 #define RGA_DETAIL_LIFT_UNARY(name, back)                                             \
   template <user_type U>                                                              \
     requires requires(const U& u) { name(detail::to_named(u)); }                      \
@@ -333,13 +312,17 @@ template <class A, class B>
 // interpolate, blend (t in the motors' scalar).
 template <class A, class B>
   requires(user_type<A> || user_type<B>) &&
-          requires(const A& a, const B& b) { interpolate(detail::to_named(a), detail::to_named(b), 0.5); }
+          requires(const A& a, const B& b, scalar_of<rga_type_t<A>> t) {
+            interpolate(detail::to_named(a), detail::to_named(b), t);
+          }
 [[nodiscard]] constexpr auto interpolate(const A& a, const B& b, scalar_of<rga_type_t<A>> t) {
   return detail::back_as_narrowed<A, B>(interpolate(detail::to_named(a), detail::to_named(b), t));
 }
 template <class A, class B>
   requires(user_type<A> || user_type<B>) &&
-          requires(const A& a, const B& b) { blend(detail::to_named(a), detail::to_named(b), 0.5); }
+          requires(const A& a, const B& b, scalar_of<rga_type_t<A>> t) {
+            blend(detail::to_named(a), detail::to_named(b), t);
+          }
 [[nodiscard]] constexpr auto blend(const A& a, const B& b, scalar_of<rga_type_t<A>> t) {
   return detail::back_as_narrowed<A, B>(blend(detail::to_named(a), detail::to_named(b), t));
 }

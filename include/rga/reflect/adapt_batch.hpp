@@ -1,0 +1,41 @@
+// The batch transform (ops/batch.hpp) over spans of user types (reflect/adapt.hpp).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <span>
+#include <type_traits>
+
+#include "../core/precondition.hpp"
+#include "../ops/batch.hpp"
+#include "adapt.hpp"
+
+namespace rga {
+
+// Many items of a user type (a span of them) by one motor or flector: through the named type's
+// batch, a block of items at a time (converted in, moved, converted back; in place allowed).
+// Precondition: in and out have the same size; rga_type_t<U> is a point, line or plane of
+// scalar_of<X>.
+template <value X, user_type U>
+  requires rigid_operator<X> && (std::is_same_v<rga_type_t<U>, point<scalar_of<X>>> ||
+                                 std::is_same_v<rga_type_t<U>, line<scalar_of<X>>> ||
+                                 std::is_same_v<rga_type_t<U>, plane<scalar_of<X>>>)
+void transform(const X& x, std::span<const U> in, std::span<U> out) {
+  expects<precondition::batch_sizes_must_match>(in.size() == out.size());
+  using R = rga_type_t<U>;
+  constexpr std::size_t block = 128;
+  std::array<R, block> buffer;
+  for (std::size_t i = 0; i < in.size(); i += block) {
+    const std::size_t m = in.size() - i < block ? in.size() - i : block;
+    for (std::size_t k = 0; k < m; ++k) buffer[k] = to_rga(in[i + k]);
+    transform(x, std::span<const R>(buffer.data(), m), std::span<R>(buffer.data(), m));
+    for (std::size_t k = 0; k < m; ++k) out[i + k] = from_rga<U>(buffer[k]);
+  }
+}
+template <value X, user_type U>
+  requires rigid_operator<X>
+void transform(const X& x, std::span<U> in, std::span<U> out) {
+  transform(x, std::span<const U>(in), out);
+}
+
+}  // namespace rga
