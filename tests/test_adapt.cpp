@@ -203,6 +203,14 @@ TEST_CASE("nested members in the member list", "[adapt]") {
   CHECK(moved.pose.position.x == 2);
   CHECK(moved.pose.position.y == 3);
   CHECK(moved.pose.position.z == 4);
+  CHECK(moved.id == 7);  // a member outside the list stays as it was
+  // The same in a batch, and from_rga (a new Body: id value-initialized).
+  std::vector<Body> bodies{{1, {{0, 0, 0}}}, {2, {{1, 0, 0}}}};
+  rga::transform(motor<double>::translation(0, 0, 5), std::span<Body>(bodies), std::span<Body>(bodies));
+  CHECK(bodies[1].id == 2);
+  CHECK(bodies[1].pose.position.x == 1);
+  CHECK(bodies[1].pose.position.z == 5);
+  CHECK(rga::from_rga<Body>(point<double>(1, 1, 1)).id == 0);
 
   const Homogeneous h{{2, 4, 6}, 2};
   static_assert(rga::shape_of<Homogeneous> == rga::shape_of<point<double>>);

@@ -240,14 +240,18 @@ struct point_adapter {
   }
   // The Euclidean point: each coordinate divided by w.
   static constexpr U from_rga(const R& p) {
+    U u{};
+    write(u, p);
+    return u;
+  }
+  // Only the listed members of u change.
+  static constexpr void write(U& u, const R& p) {
     const auto c = to_dense(p);
     const T w = c[w_blade];
     expects<precondition::adapted_point_needs_nonzero_weight>(!(w == T(0)));
-    U u{};
     [&]<std::size_t... K>(std::index_sequence<K...>) {
       ((member_ref<D, K>(u) = T(c[static_cast<std::size_t>(blade_of_member[K])] / w)), ...);
     }(std::make_index_sequence<n>{});
-    return u;
   }
 };
 }  // namespace detail
@@ -256,32 +260,61 @@ template <class U>
   requires requires { typename point_description<U>::algebra_type; }
 struct adapt<U> : detail::point_adapter<U> {};
 
+namespace detail {
+// r (of type rga_type_t<U>) written over a copy of u: the members that hold no blade (a name, an
+// id) stay as they were in u, for a struct adapted member by member (RGA_ADAPT, RGA_ADAPT_POINT);
+// a type adapted by conversion functions is from_rga(r).
+template <user_type U, class R>
+constexpr U written_over(const U& u, const R& r) {
+  if constexpr (user_value<U>) {
+    U t = u;
+    convert_into(t, r);
+    return t;
+  } else if constexpr (requires { typename point_description<U>::algebra_type; }) {
+    U t = u;
+    point_adapter<U>::write(t, r);
+    return t;
+  } else {
+    return from_rga<U>(r);
+  }
+}
+// transform's result: the moved u, as a U when the result has its rga type.
+template <class U, class R>
+constexpr auto moved(const U& u, R&& r) {
+  using V = std::remove_cvref_t<R>;
+  if constexpr (user_type<U> && std::is_same_v<rga_type_t<U>, V>)
+    return written_over(u, r);
+  else
+    return V(static_cast<R&&>(r));
+}
+}  // namespace detail
+
 // ---- the operations on user types ---------------------------------------------------------
 
 // transform: a motor or flector on a user type takes the named type's fast formula (to_rga is a
-// copy), a user type as the operator is its rga type.
+// copy), a user type as the operator is its rga type. The moved u keeps its other members.
 template <class A, user_type U>
   requires requires(const motor<A>& q, const U& u) { transform(q, to_rga(u)); }
 [[nodiscard]] constexpr auto transform(const motor<A>& q, const U& u) {
-  return detail::back_as<U>(transform(q, to_rga(u)));
+  return detail::moved(u, transform(q, to_rga(u)));
 }
 template <class A, user_type U>
   requires requires(const flector<A>& f, const U& u) { transform(f, to_rga(u)); }
 [[nodiscard]] constexpr auto transform(const flector<A>& f, const U& u) {
-  return detail::back_as<U>(transform(f, to_rga(u)));
+  return detail::moved(u, transform(f, to_rga(u)));
 }
 // Both values (more constrained than the generic transform of ops/transform.hpp).
 template <value X, value U>
   requires(user_value<X> || user_value<U>)
 [[nodiscard]] constexpr auto transform(const X& x, const U& u) {
-  return detail::back_as<U>(transform(detail::to_named(x), to_rga(u)));
+  return detail::moved(u, transform(detail::to_named(x), to_rga(u)));
 }
 // A converted type on either side.
 template <class X, class U>
   requires(converted_type<X> || converted_type<U>) &&
           requires(const X& x, const U& u) { transform(detail::to_named(x), to_rga(u)); }
 [[nodiscard]] constexpr auto transform(const X& x, const U& u) {
-  return detail::back_as<U>(transform(detail::to_named(x), to_rga(u)));
+  return detail::moved(u, transform(detail::to_named(x), to_rga(u)));
 }
 
 // The motion functions (ops/screw.hpp, ops/matrix.hpp, constrain; in 2D rigid2/motion.hpp, found

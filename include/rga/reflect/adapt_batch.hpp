@@ -13,7 +13,8 @@
 namespace rga {
 
 // Many items of a user type (a span of them) by one motor or flector: through the named type's
-// batch, a block of items at a time (converted in, moved, converted back; in place allowed).
+// batch, a block of items at a time (converted in, moved, converted back; in place allowed). As
+// for one item, out[i] is in[i] moved: members that hold no blade are copied from in[i].
 // Precondition: in and out have the same size; rga_type_t<U> is a point, line or plane of
 // scalar_of<X>.
 template <value X, user_type U>
@@ -29,7 +30,7 @@ void transform(const X& x, std::span<const U> in, std::span<U> out) {
     const std::size_t m = in.size() - i < block ? in.size() - i : block;
     for (std::size_t k = 0; k < m; ++k) buffer[k] = to_rga(in[i + k]);
     transform(x, std::span<const R>(buffer.data(), m), std::span<R>(buffer.data(), m));
-    for (std::size_t k = 0; k < m; ++k) out[i + k] = from_rga<U>(buffer[k]);
+    for (std::size_t k = 0; k < m; ++k) out[i + k] = detail::written_over(in[i + k], buffer[k]);
   }
 }
 template <value X, user_type U>
