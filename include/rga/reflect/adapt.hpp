@@ -12,8 +12,10 @@
 // RGA_ADAPT(Vec4, ..., (x, e1) ... (w, e4)) over floats). The operations of ops/ that take a named
 // rga type take a user type too (overloads below): the arguments go through to_rga, and a result
 // whose type is exactly rga_type_t<U> of a user-typed argument U (the first one) comes back as U
-// through from_rga. So sqrt(pose) is a Pose, transform(Q, pose) a Pose, log(pose) a line<double>,
-// and a motor<double> moving a point<float>-like Vec4 gives a point<double> (no narrowing back).
+// through from_rga. So sqrt(pose) is a Pose, transform(Q, pose) a Pose (the operand moved: its
+// members that hold no blade are kept), log(pose) a line<double>, and a motor<double> moving a
+// point<float>-like Vec4 gives a point<double> (no narrowing back). sqrt, interpolate, blend and
+// constrain also narrow a motor result into a user type of fewer blades (an Eigen quaternion).
 //
 // RGA_ADAPT_POINT(Type, Alg, (member, blade)...) adapts a struct of Euclidean coordinates as a
 // point of weight 1 on the projective blade (e4 in rigid3, e3 in rigid2): to_rga reads w = 1,
@@ -104,7 +106,8 @@ template <class U>
     return (u);
 }
 
-// x (any value of U's algebra whose blades rga_type_t<U> holds) as a U.
+// x (any value of U's algebra whose blades rga_type_t<U> holds) as a U. Precondition: that of
+// adapt<U>::from_rga (RGA_ADAPT_POINT and Eigen vectors: w ≠ 0).
 template <user_type U, class X>
 [[nodiscard]] constexpr U from_rga(const X& x) {
   if constexpr (converted_type<U>)
