@@ -128,7 +128,7 @@ TEST_CASE("an Eigen isometry is a motor: iso * v, products, inverse, sqrt", "[ei
   }
 }
 
-TEST_CASE("an Eigen hyperplane is a plane; a meet agrees with Eigen's intersection", "[eigen]") {
+TEST_CASE("an Eigen hyperplane is a plane, and a meet agrees with Eigen's intersection", "[eigen]") {
   fixture f;
   for (int i = 0; i < 100; ++i) {
     const Vector3d n = f.vector().normalized();
