@@ -34,6 +34,7 @@
 #include "../expr/sandwich.hpp"
 #include "../reflect/describe.hpp"
 #include "../rigid3/types.hpp"
+#include "../rigid3/unit.hpp"
 
 namespace rga {
 
@@ -544,18 +545,21 @@ void run_items(const X& x, std::span<const U> in, std::span<U> out) {
 template <value X>
   requires rigid_operator<X>
 void transform(const X& x, std::span<const point<scalar_of<X>>> in, std::span<point<scalar_of<X>>> out) {
+  detail::expects_unit_operator(x);  // X is unit (rigid3/unit.hpp)
   expects<precondition::batch_sizes_must_match>(in.size() == out.size());
   detail::batch::run_items(x, in, out);
 }
 template <value X>
   requires rigid_operator<X>
 void transform(const X& x, std::span<const line<scalar_of<X>>> in, std::span<line<scalar_of<X>>> out) {
+  detail::expects_unit_operator(x);  // X is unit (rigid3/unit.hpp)
   expects<precondition::batch_sizes_must_match>(in.size() == out.size());
   detail::batch::run_items(x, in, out);
 }
 template <value X>
   requires rigid_operator<X>
 void transform(const X& x, std::span<const plane<scalar_of<X>>> in, std::span<plane<scalar_of<X>>> out) {
+  detail::expects_unit_operator(x);  // X is unit (rigid3/unit.hpp)
   expects<precondition::batch_sizes_must_match>(in.size() == out.size());
   detail::batch::run_items(x, in, out);
 }
@@ -575,16 +579,19 @@ void transform_columns(const X& x, const Columns<const scalar_of<X>>& in, const 
 template <value X>
   requires rigid_operator<X>
 void transform(const X& x, point_columns<const scalar_of<X>> in, point_columns<scalar_of<X>> out) {
+  detail::expects_unit_operator(x);  // X is unit (rigid3/unit.hpp)
   detail::batch::transform_columns<point>(x, in, out);
 }
 template <value X>
   requires rigid_operator<X>
 void transform(const X& x, line_columns<const scalar_of<X>> in, line_columns<scalar_of<X>> out) {
+  detail::expects_unit_operator(x);  // X is unit (rigid3/unit.hpp)
   detail::batch::transform_columns<line>(x, in, out);
 }
 template <value X>
   requires rigid_operator<X>
 void transform(const X& x, plane_columns<const scalar_of<X>> in, plane_columns<scalar_of<X>> out) {
+  detail::expects_unit_operator(x);  // X is unit (rigid3/unit.hpp)
   detail::batch::transform_columns<plane>(x, in, out);
 }
 

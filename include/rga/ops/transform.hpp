@@ -68,6 +68,7 @@
 #include "../core/products.hpp"
 #include "../expr/sandwich.hpp"
 #include "../rigid3/motion.hpp"
+#include "../rigid3/unit.hpp"
 #include "../rigid3/types.hpp"
 
 namespace rga {
@@ -178,16 +179,21 @@ using transform_scalar = common_scalar_t<scalar_of<X>, scalar_of<U>>;
 }  // namespace detail::motion
 
 // ---- motors ------------------------------------------------------------------------------
+// Precondition of every transform(motor or flector, u) below: the operator is unit, ‖X‖○ = 1 and
+// its constraint holds, within core/tolerance.hpp's tolerance (precondition
+// transform_needs_unit_operator; checked where preconditions are, not counted, not in NDEBUG).
 // 25 multiplies, 18 adds.
 template <class A, class B>
 RGA_ALWAYS_INLINE constexpr point<common_scalar_t<A, B>> transform(const motor<A>& q, const point<B>& p) {
   using T = common_scalar_t<A, B>;
+  detail::expects_unit_operator(q);
   return detail::motion::point_motor(detail::motion::parts<T>(q), {T(p.x), T(p.y), T(p.z)}, T(p.w));
 }
 // 51 multiplies, 39 adds.
 template <class A, class B>
 RGA_ALWAYS_INLINE constexpr line<common_scalar_t<A, B>> transform(const motor<A>& q, const line<B>& l) {
   using T = common_scalar_t<A, B>;
+  detail::expects_unit_operator(q);
   return detail::motion::line_motor<false>(detail::motion::parts<T>(q), {T(l.vx), T(l.vy), T(l.vz)},
                                            {T(l.mx), T(l.my), T(l.mz)});
 }
@@ -195,12 +201,14 @@ RGA_ALWAYS_INLINE constexpr line<common_scalar_t<A, B>> transform(const motor<A>
 template <class A, class B>
 RGA_ALWAYS_INLINE constexpr plane<common_scalar_t<A, B>> transform(const motor<A>& q, const plane<B>& g) {
   using T = common_scalar_t<A, B>;
+  detail::expects_unit_operator(q);
   return detail::motion::plane_motor<false>(detail::motion::parts<T>(q), {T(g.x), T(g.y), T(g.z)}, T(g.w));
 }
 // Q ⟇ R ⟇ Q̰: the motion R seen in the frame moved by Q (51 multiplies, 39 adds).
 template <class A, class B>
 RGA_ALWAYS_INLINE constexpr motor<common_scalar_t<A, B>> transform(const motor<A>& q, const motor<B>& r) {
   using T = common_scalar_t<A, B>;
+  detail::expects_unit_operator(q);
   const line<T> l = detail::motion::line_motor<false>(detail::motion::parts<T>(q), {T(r.vx), T(r.vy), T(r.vz)},
                                                       {T(r.mx), T(r.my), T(r.mz)});
   return motor<T>(l.vx, l.vy, l.vz, T(r.vw), l.mx, l.my, l.mz, T(r.mw));
@@ -209,6 +217,7 @@ RGA_ALWAYS_INLINE constexpr motor<common_scalar_t<A, B>> transform(const motor<A
 template <class A, class B>
 RGA_ALWAYS_INLINE constexpr flector<common_scalar_t<A, B>> transform(const motor<A>& q, const flector<B>& f) {
   using T = common_scalar_t<A, B>;
+  detail::expects_unit_operator(q);
   const auto k = detail::motion::parts<T>(q);
   const point<T> p = detail::motion::point_motor(k, {T(f.px), T(f.py), T(f.pz)}, T(f.pw));
   const plane<T> g = detail::motion::plane_motor<false>(k, {T(f.gx), T(f.gy), T(f.gz)}, T(f.gw));
@@ -220,23 +229,27 @@ RGA_ALWAYS_INLINE constexpr flector<common_scalar_t<A, B>> transform(const motor
 template <class A, class B>
 RGA_ALWAYS_INLINE constexpr point<common_scalar_t<A, B>> transform(const flector<A>& f, const point<B>& p) {
   using T = common_scalar_t<A, B>;
+  detail::expects_unit_operator(f);
   return detail::motion::point_flector(detail::motion::parts<T>(f), {T(p.x), T(p.y), T(p.z)}, T(p.w));
 }
 template <class A, class B>
 RGA_ALWAYS_INLINE constexpr line<common_scalar_t<A, B>> transform(const flector<A>& f, const line<B>& l) {
   using T = common_scalar_t<A, B>;
+  detail::expects_unit_operator(f);
   return detail::motion::line_motor<true>(detail::motion::parts<T>(f), {T(l.vx), T(l.vy), T(l.vz)},
                                           {T(l.mx), T(l.my), T(l.mz)});
 }
 template <class A, class B>
 RGA_ALWAYS_INLINE constexpr plane<common_scalar_t<A, B>> transform(const flector<A>& f, const plane<B>& g) {
   using T = common_scalar_t<A, B>;
+  detail::expects_unit_operator(f);
   return detail::motion::plane_motor<true>(detail::motion::parts<T>(f), {T(g.x), T(g.y), T(g.z)}, T(g.w));
 }
 // 51 multiplies, 39 adds, 1 negation (J negates R mw).
 template <class A, class B>
 RGA_ALWAYS_INLINE constexpr motor<common_scalar_t<A, B>> transform(const flector<A>& f, const motor<B>& r) {
   using T = common_scalar_t<A, B>;
+  detail::expects_unit_operator(f);
   const line<T> l = detail::motion::line_motor<true>(detail::motion::parts<T>(f), {T(r.vx), T(r.vy), T(r.vz)},
                                                      {T(r.mx), T(r.my), T(r.mz)});
   return motor<T>(l.vx, l.vy, l.vz, T(r.vw), l.mx, l.my, l.mz, T(-T(r.mw)));
@@ -244,6 +257,7 @@ RGA_ALWAYS_INLINE constexpr motor<common_scalar_t<A, B>> transform(const flector
 template <class A, class B>
 RGA_ALWAYS_INLINE constexpr flector<common_scalar_t<A, B>> transform(const flector<A>& f, const flector<B>& u) {
   using T = common_scalar_t<A, B>;
+  detail::expects_unit_operator(f);
   const auto k = detail::motion::parts<T>(f);
   const point<T> p = detail::motion::point_flector(k, {T(u.px), T(u.py), T(u.pz)}, T(u.pw));
   const plane<T> g = detail::motion::plane_motor<true>(k, {T(u.gx), T(u.gy), T(u.gz)}, T(u.gw));

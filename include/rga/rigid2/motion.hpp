@@ -51,6 +51,7 @@
 #include "../core/math.hpp"
 #include "../core/precondition.hpp"
 #include "../core/products.hpp"
+#include "../core/tolerance.hpp"
 #include "../expr/sandwich.hpp"
 #include "../ops/norm.hpp"
 #include "types.hpp"
@@ -70,6 +71,11 @@ struct line_to_line_needs_lines_not_opposite {
   static constexpr const char* what =
       "rga::planar::line_to_line: the lines are antiparallel (or a line at infinity): the half motion "
       "is not unique";
+};
+struct transform_needs_unit_operator {
+  static constexpr const char* what =
+      "rga::planar::transform / make_transform_operator: the motor or flector is not unit (z^2 + w^2 resp. "
+      "x^2 + y^2 is not 1): unitize it first";
 };
 struct matrix_needs_nonzero_corner {
   static constexpr const char* what = "rga::planar::motor_from_matrix / flector_from_matrix: m[2][2] is zero";
@@ -199,21 +205,29 @@ struct transform_operator {
   }
 };
 
-// Precondition (not checked): q is unit, z² + w² = 1; for any other q the result is not the
-// sandwich. 6 multiplies, 5 adds.
+// Precondition: q is unit, z² + w² = 1 within core/tolerance.hpp's tolerance (for any other q
+// the result is not the sandwich; transform_needs_unit_operator, checked where preconditions are,
+// not counted). 6 multiplies, 5 adds.
 template <class T>
 constexpr transform_operator<T, false> make_transform_operator(const motor<T>& q) {
+  if constexpr (rga::detail::unit_checked<T>)
+    if (rga::detail::unit_check_active<T>())
+      rga::detail::expects_unit<precondition::transform_needs_unit_operator>(T(q.z * q.z + q.w * q.w), T(0), T(0));
   const T w2 = q.w + q.w, z2 = q.z + q.z;
   return {T(T(1) - q.z * z2), T(w2 * q.z), T(q.x * z2 - q.y * w2), T(q.y * z2 + q.x * w2)};
 }
-// Precondition (not checked): f is unit, x² + y² = 1. 6 multiplies, 5 adds.
+// Precondition: f is unit, x² + y² = 1 (as for motors). 6 multiplies, 5 adds.
 template <class T>
 constexpr transform_operator<T, true> make_transform_operator(const flector<T>& f) {
+  if constexpr (rga::detail::unit_checked<T>)
+    if (rga::detail::unit_check_active<T>())
+      rga::detail::expects_unit<precondition::transform_needs_unit_operator>(T(f.x * f.x + f.y * f.y), T(0), T(0));
   const T x2 = f.x + f.x, y2 = f.y + f.y;
   return {T(f.x * x2 - T(1)), T(x2 * f.y), T(x2 * f.z + y2 * f.w), T(y2 * f.z - x2 * f.w)};
 }
 
-// transform(X, u) = X ⟇ u ⟇ X̰ for a unit motor or flector X, by the 2×3 formulas: on a point
+// transform(X, u) = X ⟇ u ⟇ X̰ for a unit motor or flector X (precondition, checked as at
+// make_transform_operator), by the 2×3 formulas: on a point
 // 12 multiplies and 9 adds in all (a flector: and 1 negation), on a line the same.
 template <class A, class B>
 constexpr point<common_scalar_t<A, B>> transform(const motor<A>& q, const point<B>& p) {
