@@ -27,6 +27,7 @@
 #include "reflect/describe.hpp"
 #include "reflect/print.hpp"
 #include "rigid2/blades.hpp"
+#include "rigid2/closest.hpp"
 #include "rigid2/constants.hpp"
 #include "rigid2/motion.hpp"
 #include "rigid2/types.hpp"

@@ -6,6 +6,7 @@
 #include "expr/fuse.hpp"
 #include "expr/sandwich.hpp"
 #include "ops/batch.hpp"
+#include "ops/closest.hpp"
 #include "ops/interior.hpp"
 #include "ops/matrix.hpp"
 #include "ops/measure.hpp"
