@@ -14,6 +14,7 @@
 #include "ops/projection.hpp"
 #include "ops/screw.hpp"
 #include "ops/transform.hpp"
+#include "ops/velocity.hpp"
 #include "reflect/components.hpp"
 #include "reflect/describe.hpp"
 #include "reflect/hana.hpp"
