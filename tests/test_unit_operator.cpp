@@ -249,3 +249,20 @@ TEST_CASE("the check is a compile-time error in constant evaluation, silent in a
   constexpr pl::point<double> q = pl::transform(pl::motor<double>::translation(1, 2), pl::point<double>{0, 0});
   STATIC_REQUIRE(q.y == 2);
 }
+
+TEMPLATE_TEST_CASE("log, sqrt, screw_parameters and interpolate refuse a motor off its constraint; blend constrains it",
+                   "[unit][screw]", float, double) {
+  using T = TestType;
+  const rga::motor<T> s = rga::motor<T>::screw(rga::wedge(rga::point<T>{1, 2, 3}, rga::point<T>{-1, 0, 2}), T(0.7), T(0.4));
+  rga::motor<T> off = s;
+  off.mw += T(0.01);  // the weight is still 1; v·m + vw mw is 0.01 vw
+  const char* what = rga::precondition::screw_needs_constrained_motor::what;
+  CHECK(refused_with([&] { return rga::log(off); }, what));
+  CHECK(refused_with([&] { return rga::sqrt(off); }, what));
+  CHECK(refused_with([&] { return rga::screw_parameters(off); }, what));
+  CHECK(refused_with([&] { return rga::interpolate(s, off, T(0.5)); }, what));
+  CHECK_NOTHROW(rga::blend(s, off, T(0.5)));
+  // Any weight is fine (these unitize first): 5 s passes.
+  CHECK_NOTHROW(rga::log(rga::motor<T>(T(5) * s)));
+  CHECK_NOTHROW(rga::sqrt(rga::motor<T>(T(5) * s)));
+}

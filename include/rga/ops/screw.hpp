@@ -70,6 +70,7 @@
 #include "../rigid3/types.hpp"
 #include "norm.hpp"
 #include "transform.hpp"
+#include "../core/tolerance.hpp"
 
 namespace rga {
 
@@ -77,6 +78,11 @@ namespace precondition {
 struct screw_needs_nonzero_weight {
   static constexpr const char* what =
       "rga::log / sqrt / screw_parameters / interpolate / blend: the motor has zero weight";
+};
+struct screw_needs_constrained_motor {
+  static constexpr const char* what =
+      "rga::log / sqrt / screw_parameters / interpolate: the motor is off its constraint (v.m + vw mw != 0 "
+      "beyond rounding): constrain it first";
 };
 struct line_to_line_needs_nonzero_weight {
   static constexpr const char* what = "rga::line_to_line: a line has zero weight (a line at infinity)";
@@ -130,6 +136,19 @@ constexpr motion::rigid_parts<T> unit_parts(const motor<T>& q) {
   if (Principal && q.vw < T(0)) w = -w;
   return {{T(q.vx / w), T(q.vy / w), T(q.vz / w)}, T(q.vw / w), {T(q.mx / w), T(q.my / w), T(q.mz / w)},
           T(q.mw / w)};
+}
+
+// unit_parts<Principal>(q) of a motor that must satisfy its constraint (log, sqrt,
+// screw_parameters, interpolate): v·m + vw mw = 0 within core/tolerance.hpp's tolerance relative
+// to the bulk (checked where preconditions are, as transform's unit check).
+template <bool Principal, class T>
+constexpr motion::rigid_parts<T> constrained_parts(const motor<T>& q) {
+  const motion::rigid_parts<T> u = unit_parts<Principal>(q);
+  if constexpr (detail::unit_checked<T>)
+    if (detail::unit_check_active<T>())
+      detail::expects_unit<precondition::screw_needs_constrained_motor>(
+          T(1), T(dot(u.v, u.m) + u.vw * u.mw), T(dot(u.m, u.m) + u.mw * u.mw));
+  return u;
 }
 
 // The screw of unit parts with s = |v| > 0: φ, v̂, the moment part m − (v̂·m) v̂ = s m̂, δ.
@@ -189,12 +208,12 @@ constexpr motor<T> exp(const line<T>& b) {
 // The principal logarithm: the line-shaped B = φ â − δ â☆ with exp(B) = ±Q / ‖Q‖○ (+ when vw ≥ 0:
 // −Q is the same motion) and φ in [0, π/2], i.e. rotation angle 2φ in [0, π]; the identity gives
 // the zero line, a translation by t the line at infinity t/2. For a half turn (vw = 0) the sign of
-// Q decides the axis direction, and exp(log(Q)) = Q. Precondition: Q has non-zero weight; it is
-// read as a motor that satisfies its constraint (as every product of constructors does).
+// Q decides the axis direction, and exp(log(Q)) = Q. Preconditions: Q has non-zero weight, and
+// satisfies its constraint (as every product of constructors does; screw_needs_constrained_motor).
 template <class T>
 constexpr line<T> log(const motor<T>& q) {
   using namespace detail::screw;
-  const auto u = unit_parts<true>(q);
+  const auto u = constrained_parts<true>(q);
   const T s = norm3(u.v);
   if (s == T(0)) return line<T>(T(0), T(0), T(0), u.m.x, u.m.y, u.m.z);
   const auto k = numbers(u, s);
@@ -205,11 +224,12 @@ constexpr line<T> log(const motor<T>& q) {
 
 // {axis, angle, displacement} with motor<T>::screw(axis, angle, displacement) = ±Q / ‖Q‖○ (+ when
 // vw ≥ 0), in the canonical form of screw_params: angle = 2φ in [0, π], axis = (v̂, m̂) unitized,
-// displacement = 2δ signed along v̂. Precondition: Q has non-zero weight.
+// displacement = 2δ signed along v̂. Preconditions: Q has non-zero weight and satisfies its
+// constraint (screw_needs_constrained_motor).
 template <class T>
 constexpr screw_params<T> screw_parameters(const motor<T>& q) {
   using namespace detail::screw;
-  const auto u = unit_parts<true>(q);
+  const auto u = constrained_parts<true>(q);
   const T s = norm3(u.v);
   if (s == T(0)) {
     const T t = norm3(u.m);
@@ -226,21 +246,22 @@ constexpr screw_params<T> screw_parameters(const motor<T>& q) {
 // unit motor R with vw ≥ 0 and R ⟇ R = ±Q / ‖Q‖○ (+ when Q's vw ≥ 0). The simple form (Q + 𝟙) /
 // ‖Q + 𝟙‖○ when mw = 0 (pure rotations and translations), the talk's general form otherwise (see
 // the top of this file). √𝟙 = √(−𝟙) = 𝟙; a half turn gives the quarter turn about its v.
-// Precondition: Q has non-zero weight.
+// Preconditions: Q has non-zero weight and satisfies its constraint (screw_needs_constrained_motor).
 template <class T>
 constexpr motor<T> sqrt(const motor<T>& q) {
-  return detail::screw::root(detail::screw::unit_parts<true>(q));
+  return detail::screw::root(detail::screw::constrained_parts<true>(q));
 }
 
 // Exact screw interpolation: Q(t) = exp(t log(Q0)) ⟇ Q1 with Q0 = Q2 ⟇ Q̰1 (Q1, Q2 unitized first):
 // exp(t B) = exp(t (δ 1 + φ 𝟙) ⟇ â) is the talk's screw by t times Q0's screw parameters, at
 // constant speed about Q0's fixed axis, the short way (log takes Q0 with vw ≥ 0, so Q and −Q
 // interpolate as constants). Q(0) = Q1, Q(1) = ±Q2 (+ unless Q2 is on the far side of Q1, i.e.
-// v1·v2 + vw1 vw2 < 0). Precondition: Q1 and Q2 have non-zero weight.
+// v1·v2 + vw1 vw2 < 0). Preconditions: Q1 and Q2 have non-zero weight and satisfy their
+// constraints (screw_needs_constrained_motor).
 template <class T>
 constexpr motor<T> interpolate(const motor<T>& q1, const motor<T>& q2, std::type_identity_t<T> t) {
   using namespace detail::screw;
-  const auto a = unit_parts<false>(q1), b = unit_parts<false>(q2);
+  const auto a = constrained_parts<false>(q1), b = constrained_parts<false>(q2);
   const motor<T> qa(a.v.x, a.v.y, a.v.z, a.vw, a.m.x, a.m.y, a.m.z, a.mw);
   const motor<T> qb(b.v.x, b.v.y, b.v.z, b.vw, b.m.x, b.m.y, b.m.z, b.mw);
   const line<T> l = log(motor<T>(geometric_antiproduct(qb, antireverse(qa))));
