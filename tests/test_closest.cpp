@@ -155,7 +155,7 @@ TEST_CASE("exact rationals: the closed form exactly, and the perpendicular meets
   }
 }
 
-TEST_CASE("crossing lines: both points are the meet; the perpendicular is the normal there", "[closest]") {
+TEST_CASE("crossing lines: both points are the meet, the perpendicular is the normal there", "[closest]") {
   std::mt19937 g(7);
   std::uniform_real_distribution<double> u(-5, 5);
   for (int i = 0; i < 500; ++i) {
@@ -219,7 +219,7 @@ TEST_CASE("parallel lines: p the point of k nearest the origin, q its foot on l,
   CHECK(ref::norm(sub(xyz(p), xyz(q))) == Approx(ref::parallel_lines({{1, 0, 0}, d}, {{0, 4, 1}, d})));
 }
 
-TEST_CASE("coincident lines: the point of k nearest the origin twice; the perpendicular through it, orthogonal",
+TEST_CASE("coincident lines: the point of k nearest the origin twice, the perpendicular through it, orthogonal",
           "[closest]") {
   std::mt19937 g(9);
   std::uniform_real_distribution<double> u(-5, 5);
@@ -246,7 +246,7 @@ TEST_CASE("coincident lines: the point of k nearest the origin twice; the perpen
   CHECK(n == rga::line<double>(0, 1, 0, 0, 0, 0));  // (0, 0, 1) × e1
 }
 
-TEST_CASE("no NaN for lines of non-zero weight, at weights 1e-3 to 1e3; zero weight is refused by name",
+TEST_CASE("no NaN for lines of non-zero weight, at weights 1e-3 to 1e3, zero weight is refused by name",
           "[closest]") {
   std::mt19937 g(10);
   std::uniform_real_distribution<double> u(-5, 5);

@@ -250,7 +250,7 @@ TEST_CASE("the check is a compile-time error in constant evaluation, silent in a
   STATIC_REQUIRE(q.y == 2);
 }
 
-TEMPLATE_TEST_CASE("log, sqrt, screw_parameters and interpolate refuse a motor off its constraint; blend constrains it",
+TEMPLATE_TEST_CASE("log, sqrt, screw_parameters and interpolate refuse a motor off its constraint, blend constrains it",
                    "[unit][screw]", float, double) {
   using T = TestType;
   const rga::motor<T> s = rga::motor<T>::screw(rga::wedge(rga::point<T>{1, 2, 3}, rga::point<T>{-1, 0, 2}), T(0.7), T(0.4));

@@ -102,7 +102,7 @@ TEST_CASE("log of the motion under a constant velocity is (t/2) V on the princip
   }
 }
 
-TEST_CASE("velocity is constexpr; zero-weight inputs are refused by name", "[velocity]") {
+TEST_CASE("velocity is constexpr, zero-weight inputs are refused by name", "[velocity]") {
   constexpr auto v = rga::velocity(0.0, 0.0, 2.0, 1.0, 0.0, 0.0);
   STATIC_REQUIRE(v.vz == 2.0);
   STATIC_REQUIRE(rga::point_velocity(v, rga::point<double>{0, 1, 0}).x == 1.0 - 2.0);
