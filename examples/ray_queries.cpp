@@ -94,14 +94,11 @@ int main() {
   const vec p1{1, 0, 0}, d1{0, 1, 1}, p2{0, 2, -1}, d2{1, 0.5, 0};
   const line<double> k = to_point(p1) ^ to_direction(d1);
   const line<double> l = to_point(p2) ^ to_direction(d2);
-  // The plane through l parallel to k is l ∧ att(k) (att(k) = k ∨ e321 is k's direction as a
-  // point at infinity). The plane through k orthogonal to it, k ∧ h☆ (a weight expansion),
-  // contains the common perpendicular, so it meets l in l's closest point; and the other way round.
-  const plane<double> h_l = l ^ rga::attitude(k);
-  const plane<double> h_k = k ^ rga::attitude(l);
-  const point<double> on_l = rga::euclidean(l & rga::weight_expansion(k, h_l));
-  const point<double> on_k = rga::euclidean(k & rga::weight_expansion(l, h_k));
-  const line<double> perpendicular = on_k ^ on_l;  // the common perpendicular
+  // closest_points gives the nearest point of each line (any pair of lines of non-zero weight:
+  // parallel lines give feet of a common perpendicular), common_perpendicular the line meeting
+  // both at right angles (docs/geometry.md).
+  const auto [on_k, on_l] = rga::closest_points(k, l);
+  const line<double> perpendicular = rga::common_perpendicular(k, l);
   std::printf("3. skew lines: common perpendicular ");
   std::cout << perpendicular << '\n';
   // Vectors: minimize |p1 + s d1 - (p2 + u d2)|: the 2×2 normal equations.
@@ -113,6 +110,8 @@ int main() {
   // The perpendicular is orthogonal to both: its angle with each line is 90 degrees.
   check("cos angle(perpendicular, k)", rga::angle(perpendicular, k).value(), 0.0);
   check("cos angle(perpendicular, l)", rga::angle(perpendicular, l).value(), 0.0);
+  check("perpendicular through on_k", rga::distance(on_k, perpendicular).value(), 0.0);
+  check("perpendicular through on_l", rga::distance(on_l, perpendicular).value(), 0.0);
 
   // ---- 4. Distances ----------------------------------------------------------------------------
   // distance() is a magnitude (bulk, weight); value() divides.
