@@ -125,6 +125,13 @@ constexpr vec3<T> divided(const vec3<T>& a, const T& s) {
 template <bool Principal, class T>
 constexpr motion::rigid_parts<T> unit_parts(const motor<T>& q) {
   const T w2 = q.vx * q.vx + q.vy * q.vy + q.vz * q.vz + q.vw * q.vw;
+  if constexpr (rga::detail::scaled_norms<T>) {
+    if (!rga::detail::squares_in_range(w2)) {  // a weight of extreme scale (core/scaling.hpp)
+      motor<T> u = rga::detail::unitized_by_weight<precondition::screw_needs_nonzero_weight>(q);
+      if (Principal && u.vw < T(0)) u = motor<T>(-u);
+      return motion::parts<T>(u);
+    }
+  }
   expects<precondition::screw_needs_nonzero_weight>(!(w2 == T(0)));
   T w = math::sqrt(w2);
   if (Principal && q.vw < T(0)) w = -w;

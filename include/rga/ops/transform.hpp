@@ -66,6 +66,7 @@
 #include "../core/math.hpp"
 #include "../core/precondition.hpp"
 #include "../core/products.hpp"
+#include "../core/scaling.hpp"
 #include "../expr/sandwich.hpp"
 #include "../rigid3/motion.hpp"
 #include "../rigid3/types.hpp"
@@ -271,28 +272,64 @@ constexpr auto inverse(const X& x) {
   return detail::map_coefficients<T>(antireverse(x), [&](const T& c) { return T(c / n); });
 }
 
-// The talk's "unitized and constrained": Q / ‖Q‖○ ⟇ (𝟙 − k 1) with k = (v·m + vw mw) / (|v|² + vw²).
-// Q ⟇ 1 = vx e23 + vy e31 + vz e12 + vw 1, so this is (Q − k (vx e23 + vy e31 + vz e12 + vw)) / ‖Q‖○:
-// m -= k v, mw -= k vw, after which v·m + vw mw = 0 and ‖Q‖○ = 1.
+namespace detail {
+// The formulas of constrain below for a weight |v|² + vw² = n.
 template <class T>
-constexpr motor<T> constrain(const motor<T>& q) {
-  const T n = q.vx * q.vx + q.vy * q.vy + q.vz * q.vz + q.vw * q.vw;
+constexpr motor<T> constrain_formula(const motor<T>& q, const T& n) {
   expects<precondition::constrain_needs_nonzero_weight>(!(n == T(0)));
   const T k = (q.vx * q.mx + q.vy * q.my + q.vz * q.mz + q.vw * q.mw) / n;
   const T w = math::sqrt(n);
   return motor<T>(geometric_antiproduct(q / w, e1234 - k * scalar_one));
 }
-
-// The same for a flector, whose constraint is gxyz·pxyz + pw gw = 0 (half the 1 part of F ⟇ F̰).
-// F ⟇ 1 = −(gx e1 + gy e2 + gz e3 + pw e321) (the other sign: 1 anticommutes with odd blades), so
-// F / ‖F‖○ ⟇ (𝟙 + k 1) with k = (g·p + pw gw) / (pw² + |g|²): p -= k g, gw -= k pw.
 template <class T>
-constexpr flector<T> constrain(const flector<T>& f) {
-  const T n = f.gx * f.gx + f.gy * f.gy + f.gz * f.gz + f.pw * f.pw;
+constexpr flector<T> constrain_formula(const flector<T>& f, const T& n) {
   expects<precondition::constrain_needs_nonzero_weight>(!(n == T(0)));
   const T k = (f.gx * f.px + f.gy * f.py + f.gz * f.pz + f.pw * f.gw) / n;
   const T w = math::sqrt(n);
   return flector<T>(geometric_antiproduct(f / w, e1234 + k * scalar_one));
+}
+template <class T>
+constexpr T constrain_weight(const motor<T>& q) {
+  return q.vx * q.vx + q.vy * q.vy + q.vz * q.vz + q.vw * q.vw;
+}
+template <class T>
+constexpr T constrain_weight(const flector<T>& f) {
+  return f.gx * f.gx + f.gy * f.gy + f.gz * f.gz + f.pw * f.pw;
+}
+// At every scale: an X whose weight n is out of its safe range is first multiplied by the power
+// of two that brings its weight norm into [1, 2) (exact; core/scaling.hpp), so that n and the
+// constraint's dot products neither overflow nor underflow.
+template <class X>
+constexpr X constrain_any_scale(const X& x) {
+  using T = scalar_of<X>;
+  const T n = constrain_weight(x);
+  if constexpr (scaled_norms<T>) {
+    if (!squares_in_range(n)) {
+      const X y = weight_prescaled(x);
+      return constrain_formula(y, constrain_weight(y));
+    }
+  }
+  return constrain_formula(x, n);
+}
+}  // namespace detail
+
+// The talk's "unitized and constrained": Q / ‖Q‖○ ⟇ (𝟙 − k 1) with k = (v·m + vw mw) / (|v|² + vw²).
+// Q ⟇ 1 = vx e23 + vy e31 + vz e12 + vw 1, so this is (Q − k (vx e23 + vy e31 + vz e12 + vw)) / ‖Q‖○:
+// m -= k v, mw -= k vw, after which v·m + vw mw = 0 and ‖Q‖○ = 1. At every scale of Q (a
+// motor of weight 1e-300 or 1e300 is constrained as the same motor at scale 1). Precondition:
+// non-zero weight.
+template <class T>
+constexpr motor<T> constrain(const motor<T>& q) {
+  return detail::constrain_any_scale(q);
+}
+
+// The same for a flector, whose constraint is gxyz·pxyz + pw gw = 0 (half the 1 part of F ⟇ F̰).
+// F ⟇ 1 = −(gx e1 + gy e2 + gz e3 + pw e321) (the other sign: 1 anticommutes with odd blades), so
+// F / ‖F‖○ ⟇ (𝟙 + k 1) with k = (g·p + pw gw) / (pw² + |g|²): p -= k g, gw -= k pw. Any scale;
+// precondition: non-zero weight.
+template <class T>
+constexpr flector<T> constrain(const flector<T>& f) {
+  return detail::constrain_any_scale(f);
 }
 
 }  // namespace rga

@@ -46,6 +46,7 @@
 
 #include <array>
 #include <cstddef>
+#include <limits>
 
 #include "../core/arithmetic.hpp"
 #include "../core/math.hpp"
@@ -94,11 +95,7 @@ namespace detail {
 // x / ‖x‖○ with a named precondition.
 template <class Reason, value X>
 constexpr auto unitized(const X& x) {
-  using T = scalar_of<X>;
-  const T w2 = weight_norm_squared(x);
-  rga::expects<Reason>(!(w2 == T(0)));
-  const T w = math::sqrt(w2);
-  return rga::detail::map_coefficients<T>(x, [&](const T& c) { return T(c / w); });
+  return rga::detail::unitized_by_weight<Reason>(x);  // at every scale (core/scaling.hpp)
 }
 }  // namespace detail
 
@@ -112,6 +109,13 @@ constexpr motor<T> motor<T>::rotation(const point<T>& center, T angle) {
   const T phi = angle / T(2);
   const T s = math::sin(phi), c = math::cos(phi);
   const T k = s / center.w;
+  if constexpr (rga::detail::scaled_norms<T>) {
+    // A center of extreme weight (|c_w| below about sin(φ/2)/max, or so large that k is lost to
+    // underflow): divide the coordinates first, x/c_w and y/c_w being the center itself.
+    const T ak = math::abs(k);
+    if (!(ak <= std::numeric_limits<T>::max()) || (ak < std::numeric_limits<T>::min() && !(s == T(0))))
+      return motor<T>(T(-(s * T(center.x / center.w))), T(-(s * T(center.y / center.w))), T(-s), c);
+  }
   return motor<T>(T(-(k * center.x)), T(-(k * center.y)), T(-s), c);
 }
 
@@ -371,9 +375,11 @@ constexpr motor<T> interpolate(const motor<T>& q1, const motor<T>& q2, T t) {
 // is needed.
 template <class T>
 constexpr motor<T> blend(const motor<T>& q1, const motor<T>& q2, T t) {
-  const T s = q1.z * q2.z + q1.w * q2.w;
-  const motor<T> b = s < T(0) ? motor<T>(-q2) : q2;
-  return unitize(motor<T>((T(1) - t) * unitize(q1) + t * unitize(b)));
+  // The side from the unitized motors: q1.z q2.z + q1.w q2.w itself overflows for large weights.
+  const motor<T> a = unitize(q1), u = unitize(q2);
+  const T s = a.z * u.z + a.w * u.w;
+  const motor<T> b = s < T(0) ? motor<T>(-u) : u;
+  return unitize(motor<T>((T(1) - t) * a + t * b));
 }
 
 }  // namespace rga::planar

@@ -14,6 +14,7 @@
 #include "../core/math.hpp"
 #include "../core/precondition.hpp"
 #include "../core/products.hpp"
+#include "../core/scaling.hpp"
 #include "types.hpp"
 
 namespace rga {
@@ -32,18 +33,8 @@ struct inversion_point_needs_nonzero_weight {
 };
 }  // namespace precondition
 
-namespace detail {
-// x / ‖x‖○ (the weight norm √(x ∘ x) from the antidot table), checking Reason first. Written
-// here rather than with ops/norm.hpp's unitize so that rigid3/ only uses core/.
-template <class Reason, value X>
-constexpr auto unitized_by_weight(const X& x) {
-  using T = scalar_of<X>;
-  const T w2 = coefficient<antiscalar_index<algebra_of<X>>>(antidot(x, x));
-  expects<Reason>(!(w2 == T(0)));
-  const T w = math::sqrt(w2);
-  return detail::map_coefficients<T>(x, [&](const T& c) { return T(c / w); });
-}
-}  // namespace detail
+// detail::unitized_by_weight<Reason>(x): x / ‖x‖○ at every scale, checking Reason first
+// (core/scaling.hpp; in core/ so that rigid3/ only uses core/).
 
 // R = â sin(θ/2) + 𝟙 cos(θ/2): a right-handed turn through θ about the direction of the axis
 // (the axis of p ∧ q runs from p to q). The axis is unitized first, so any line of non-zero
