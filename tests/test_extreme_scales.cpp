@@ -354,7 +354,7 @@ TEMPLATE_TEST_CASE("planar: unitize, norms, constructors and motions at every sc
   }
 }
 
-TEMPLATE_TEST_CASE("NaN in, NaN out; infinity never gives a finite answer", "[scales][edges]", float, double) {
+TEMPLATE_TEST_CASE("NaN in, NaN out, and infinity never gives a finite answer", "[scales][edges]", float, double) {
   using T = TestType;
   using M = rga::motor<T>;
   const T nan = std::numeric_limits<T>::quiet_NaN(), inf = std::numeric_limits<T>::infinity();

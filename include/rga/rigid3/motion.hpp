@@ -37,8 +37,9 @@ struct inversion_point_needs_nonzero_weight {
 // (core/scaling.hpp; in core/ so that rigid3/ only uses core/).
 
 // R = â sin(θ/2) + 𝟙 cos(θ/2): a right-handed turn through θ about the direction of the axis
-// (the axis of p ∧ q runs from p to q). The axis is unitized first, so any line of non-zero
-// weight is accepted; it should be a line (v · m = 0), as a join of two points is.
+// (the axis of p ∧ q runs from p to q). The axis is unitized first, at every scale, so any line of
+// non-zero weight is accepted; it should be a line (v · m = 0), as a join of two points is.
+// Precondition: the axis has non-zero weight (motion_axis_needs_nonzero_weight), also for screw.
 template <class T>
 constexpr motor<T> motor<T>::rotation(const line<T>& axis, T angle) {
   const line<T> a = detail::unitized_by_weight<precondition::motion_axis_needs_nonzero_weight>(axis);
