@@ -398,3 +398,15 @@ TEST_CASE("scaled norms with multiprecision and exact scalars", "[scales][multip
   // Integers: the squared norms stay exact, no scaling.
   CHECK(rga::weight_norm_squared(rga::line<long long>(3, 4, 0, 1, 2, 3)) == 25);
 }
+
+TEST_CASE("long double at the ends of its range", "[scales][long double]") {
+  using L = long double;
+  const L mx = std::numeric_limits<L>::max(), dm = std::numeric_limits<L>::denorm_min();
+  const auto u = rga::unitize(rga::line<L>(mx / 2, mx / 2, 0, 0, 0, 0));
+  CHECK(std::abs(u.vx - std::sqrt(L(0.5))) <= 2 * std::numeric_limits<L>::epsilon());
+  const auto v = rga::unitize(rga::line<L>(0, 0, dm, 0, 0, 0));
+  CHECK(v.vz == 1);
+  const L e = std::ldexp(L(1), std::numeric_limits<L>::max_exponent - 4);
+  CHECK(std::abs(rga::distance(rga::point<L>(e, e, e, e), rga::point<L>(0, 0, 0, 1)).value() - std::sqrt(L(3))) <=
+        4 * std::numeric_limits<L>::epsilon());
+}
