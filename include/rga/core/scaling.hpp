@@ -21,9 +21,9 @@
 
 namespace rga::detail {
 
-// The scale constants of T: the safe range of a sum of at most 16 squares is [2^−low_exp, max];
+// The scale constants of T: the safe range of a sum of at most 16 squares is [2^−L, max];
 // K (see above) lies in [max(D − L/2, E/2 + 2), L/2 + E/2 − 2] with E = max_exponent,
-// L = low_exp, D the exponent of the smallest denormal, with a margin of one on each side.
+// min/ε = 2^−L, denorm_min = 2^−D, with a margin of one on each side.
 template <class T, bool = std::numeric_limits<T>::is_specialized>
 struct scale_traits {
   static constexpr bool enabled = false;
