@@ -171,10 +171,11 @@ TEMPLATE_TEST_CASE("the tolerance's edge: a weight off by 2 tol is refused, by t
   rga::motor<T> c = u;
   c.mw += T(4) * tol;
   CHECK(refused_with([&] { return rga::transform(c, p); }, unit3));
-  // A NaN is refused.
+  // A NaN passes the check and comes out: NaN in, NaN out (docs/reference.md, "Preconditions").
   rga::motor<T> n = u;
   n.vw = std::numeric_limits<T>::quiet_NaN();
-  CHECK(refused_with([&] { return rga::transform(n, p); }, unit3));
+  const rga::point<T> np = rga::transform(n, p);
+  CHECK((std::isnan(np.x) || std::isnan(np.y) || std::isnan(np.z) || std::isnan(np.w)));
 }
 
 TEST_CASE("10^6 float compositions of random unit motors, constrained every 1000, never trip the check", "[unit]") {

@@ -61,12 +61,14 @@ constexpr bool unit_check_active() {
 // The check of an operator with squared weight norm n2, constraint value c (0 for a motion that
 // is one; pass 0 where there is no constraint) and squared bulk size b2: |n2 − 1| ≤ tol and
 // c² ≤ tol² (1 + b2), the constraint relative to the bulk's size (a motor that moves far has a
-// large bulk, and its constraint rounds in proportion). A NaN fails it.
+// large bulk, and its constraint rounds in proportion). slack widens tol for inputs that carried
+// fewer bits than T has (a motor of subnormal scale, unitized by log and the like). A NaN passes:
+// NaN in gives NaN out, as everywhere in rga (docs/reference.md, "Preconditions").
 template <class Reason, class T>
-constexpr void expects_unit(const T& n2, const T& c, const T& b2) {
-  const T tol = unit_tolerance<T>();
+constexpr void expects_unit(const T& n2, const T& c, const T& b2, const T& slack = T(0)) {
+  const T tol = unit_tolerance<T>() + slack;
   const T d = n2 - T(1);
-  rga::expects<Reason>(d <= tol && -tol <= d && c * c <= tol * tol * (T(1) + b2));
+  rga::expects<Reason>(!(d > tol) && !(-tol > d) && !(c * c > tol * tol * (T(1) + b2)));
 }
 
 }  // namespace rga::detail

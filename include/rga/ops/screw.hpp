@@ -60,6 +60,8 @@
 // ------------------------------------------------------------------------------------------
 #pragma once
 
+#include <initializer_list>
+#include <limits>
 #include <type_traits>
 
 #include "../core/arithmetic.hpp"
@@ -152,9 +154,18 @@ template <bool Principal, class T>
 constexpr motion::rigid_parts<T> constrained_parts(const motor<T>& q) {
   const motion::rigid_parts<T> u = unit_parts<Principal>(q);
   if constexpr (detail::unit_checked<T>)
-    if (detail::unit_check_active<T>())
+    if (detail::unit_check_active<T>()) {
+      // A motor of subnormal scale holds fewer bits than T: its constraint rounds in proportion.
+      T slack(0);
+      if constexpr (std::numeric_limits<T>::has_denorm == std::denorm_present) {
+        T big(0);
+        for (const T& x : {q.vx, q.vy, q.vz, q.vw, q.mx, q.my, q.mz, q.mw}) big = math::abs(x) > big ? math::abs(x) : big;
+        if (big > T(0) && big < std::numeric_limits<T>::min() / std::numeric_limits<T>::epsilon())
+          slack = T(64) * std::numeric_limits<T>::denorm_min() / big;
+      }
       detail::expects_unit<precondition::screw_needs_constrained_motor>(
-          T(1), T(dot(u.v, u.m) + u.vw * u.mw), T(dot(u.m, u.m) + u.mw * u.mw));
+          T(1), T(dot(u.v, u.m) + u.vw * u.mw), T(dot(u.m, u.m) + u.mw * u.mw), slack);
+    }
   return u;
 }
 
@@ -212,6 +223,19 @@ constexpr motor<T> exp(const line<T>& b) {
   return motor<T>(v.x, v.y, v.z, c, m.x, m.y, m.z, T(-(delta * s)));
 }
 
+namespace detail::screw {
+// log of unit parts (log below; interpolate, whose inputs were checked already).
+template <class T>
+constexpr line<T> log_of_parts(const motion::rigid_parts<T>& u) {
+  const T s = norm3(u.v);
+  if (s == T(0)) return line<T>(T(0), T(0), T(0), u.m.x, u.m.y, u.m.z);
+  const auto k = numbers(u, s);
+  const vec3<T> bv = k.phi * k.n;
+  const vec3<T> bm = T(k.phi / s) * k.m_perp + k.delta * k.n;
+  return line<T>(bv.x, bv.y, bv.z, bm.x, bm.y, bm.z);
+}
+}  // namespace detail::screw
+
 // The principal logarithm: the line-shaped B = φ â − δ â☆ with exp(B) = ±Q / ‖Q‖○ (+ when vw ≥ 0:
 // −Q is the same motion) and φ in [0, π/2], i.e. rotation angle 2φ in [0, π]; the identity gives
 // the zero line, a translation by t the line at infinity t/2. For a half turn (vw = 0) the sign of
@@ -219,14 +243,7 @@ constexpr motor<T> exp(const line<T>& b) {
 // satisfies its constraint (as every product of constructors does; screw_needs_constrained_motor).
 template <class T>
 constexpr line<T> log(const motor<T>& q) {
-  using namespace detail::screw;
-  const auto u = constrained_parts<true>(q);
-  const T s = norm3(u.v);
-  if (s == T(0)) return line<T>(T(0), T(0), T(0), u.m.x, u.m.y, u.m.z);
-  const auto k = numbers(u, s);
-  const vec3<T> bv = k.phi * k.n;
-  const vec3<T> bm = T(k.phi / s) * k.m_perp + k.delta * k.n;
-  return line<T>(bv.x, bv.y, bv.z, bm.x, bm.y, bm.z);
+  return detail::screw::log_of_parts(detail::screw::constrained_parts<true>(q));
 }
 
 // {axis, angle, displacement} with motor<T>::screw(axis, angle, displacement) = ±Q / ‖Q‖○ (+ when
@@ -271,7 +288,8 @@ constexpr motor<T> interpolate(const motor<T>& q1, const motor<T>& q2, std::type
   const auto a = constrained_parts<false>(q1), b = constrained_parts<false>(q2);
   const motor<T> qa(a.v.x, a.v.y, a.v.z, a.vw, a.m.x, a.m.y, a.m.z, a.mw);
   const motor<T> qb(b.v.x, b.v.y, b.v.z, b.vw, b.m.x, b.m.y, b.m.z, b.mw);
-  const line<T> l = log(motor<T>(geometric_antiproduct(qb, antireverse(qa))));
+  // Q2 ⟇ Q̰1 of two checked motors is constrained to their rounding: its log is not checked again.
+  const line<T> l = log_of_parts(unit_parts<true>(motor<T>(geometric_antiproduct(qb, antireverse(qa)))));
   return motor<T>(geometric_antiproduct(exp(line<T>(t * l)), qa));
 }
 
