@@ -1,9 +1,11 @@
 // Compile-fail test: converting a value that holds e41 into a type whose shape is e1 | e2 must
-// stop with one readable message that names the missing blade, spelled out as characters in
-// target_type_lacks_blade<...>. With RGA_FAIL_GOOD the value holds only e1 and e2, and the same
-// conversion compiles.
-// expect: rga: cannot convert: the target type lacks a blade that the value holds
-// expect: target_type_lacks_blade<'e', '4', '1'>
+// stop with one readable message that names the value's blades and the missing one, spelled out
+// as characters in cannot_convert<value_blades<...>, target_type_lacks_blades<...>> (an unnamed
+// shape, which the compiler would otherwise show only as a mask). With RGA_FAIL_GOOD the value
+// holds only e1 and e2, and the same conversion compiles.
+// expect: rga: cannot convert: the target type lacks blades that the value holds
+// expect: value_blades<'e', '1', ' ', 'e', '4', '1'>
+// expect: target_type_lacks_blades<'e', '4', '1'>
 #include <rga/core.hpp>
 #include <rga/rigid3/blades.hpp>
 

@@ -1,10 +1,12 @@
 // A line cannot become a point: the point type lacks the line's blades. The diagnostic names the
-// first missing blade (in basis order), spelled out as template arguments. g++ 12 prints
-//   note: 'rga::detail::target_type_lacks_blade<'e', '4', '1'>::value' evaluates to false
-// and clang 14
-//   error: static_assert failed due to requirement 'target_type_lacks_blade<'e', '4', '1'>::value'
-// expect: target_type_lacks_blade<'e', '4', '1'>
-// expect: the target type lacks a blade that the value holds
+// line's blades and the missing ones (here all six), spelled out as template arguments; the
+// instantiation context names the two types (check_shape_fits<point<double>, line<double>>), not
+// their masks ("From = 2016; To = 30" before). g++ 12 prints
+//   note: 'rga::detail::cannot_convert<rga::detail::value_blades<'e', '4', '1', ' ', ...>,
+//          rga::detail::target_type_lacks_blades<'e', '4', '1', ' ', ...> >::value' evaluates to false
+// and clang 14 the same in "static_assert failed due to requirement ...".
+// expect: target_type_lacks_blades<'e', '4', '1', ' ', 'e', '4', '2', ' ', 'e', '4', '3', ' ', 'e', '2', '3', ' ', 'e', '3', '1', ' ', 'e', '1', '2'>
+// expect: the target type lacks blades that the value holds
 #include <rga/rga.hpp>
 
 int main() {

@@ -1,6 +1,7 @@
 // Scalar functions for any T: ADL first (Boost.Multiprecision's sqrt, sin, ...), std:: for the
-// built-in types, and a constexpr series/Newton fallback taken only during constant evaluation,
-// so rotations, unitize, exp and log can be checked with static_assert.
+// built-in types, and a constexpr series/Newton fallback taken during constant evaluation (so
+// rotations, unitize, exp and log can be checked with static_assert) and at run time by a scalar
+// that has no such function. sqrt and atan2 compare with < and == only.
 #pragma once
 
 #include <cmath>
@@ -16,11 +17,11 @@ constexpr T cabs(const T& x) {
 
 template <class T>
 constexpr T ce_sqrt(const T& x) {
-  if (!(x > T(0))) return T(0);
+  if (!(T(0) < x)) return T(0);
   // Newton from a power-of-two guess: converges in a few dozen steps for any double.
   T g = T(1);
   while (g * g < x) g = g * T(2);
-  while (g * g > x * T(4)) g = g / T(2);
+  while (x * T(4) < g * g) g = g / T(2);
   for (int i = 0; i < 100; ++i) {
     const T n = (g + x / g) / T(2);
     if (n == g) break;
@@ -93,39 +94,74 @@ template <class T>
 constexpr T ce_atan2(const T& y, const T& x) {
   const T pi = T(pi_ld);
   if (x == T(0) && y == T(0)) return T(0);
-  if (cabs(y) <= cabs(x)) {
+  if (cabs(y) < cabs(x) || cabs(y) == cabs(x)) {
     const T a = ce_atan_unit<T>(y / x);
-    if (x > T(0)) return a;
+    if (T(0) < x) return a;
     return y < T(0) ? T(a - pi) : T(a + pi);
   }
   const T a = ce_atan_unit<T>(x / y);
-  return y > T(0) ? T(pi / T(2) - a) : T(-pi / T(2) - a);
+  return T(0) < y ? T(pi / T(2) - a) : T(-pi / T(2) - a);
 }
 }  // namespace detail
+
+// The run-time branch calls the scalar's own function (ADL, or std:: for the built-in types)
+// when it has one; a scalar without one (a constexpr-only number type defining + - * / == <) runs
+// the constexpr fallback at run time too, so that merely instantiating a function that takes a
+// root or a sine asks nothing more of the scalar.
+namespace adl {
+using std::atan2;
+using std::cos;
+using std::sin;
+using std::sqrt;
+template <class T>
+concept has_sqrt = requires(const T& x) { sqrt(x); };
+template <class T>
+concept has_sin = requires(const T& x) { sin(x); };
+template <class T>
+concept has_cos = requires(const T& x) { cos(x); };
+template <class T>
+concept has_atan2 = requires(const T& x) { atan2(x, x); };
+}  // namespace adl
 
 template <class T>
 constexpr T sqrt(const T& x) {
   if (std::is_constant_evaluated()) return detail::ce_sqrt(x);
-  using std::sqrt;
-  return T(sqrt(x));
+  if constexpr (adl::has_sqrt<T>) {
+    using std::sqrt;
+    return T(sqrt(x));
+  } else {
+    return detail::ce_sqrt(x);
+  }
 }
 template <class T>
 constexpr T sin(const T& x) {
   if (std::is_constant_evaluated()) return detail::ce_sin(x);
-  using std::sin;
-  return T(sin(x));
+  if constexpr (adl::has_sin<T>) {
+    using std::sin;
+    return T(sin(x));
+  } else {
+    return detail::ce_sin(x);
+  }
 }
 template <class T>
 constexpr T cos(const T& x) {
   if (std::is_constant_evaluated()) return detail::ce_cos(x);
-  using std::cos;
-  return T(cos(x));
+  if constexpr (adl::has_cos<T>) {
+    using std::cos;
+    return T(cos(x));
+  } else {
+    return detail::ce_cos(x);
+  }
 }
 template <class T>
 constexpr T atan2(const T& y, const T& x) {
   if (std::is_constant_evaluated()) return detail::ce_atan2(y, x);
-  using std::atan2;
-  return T(atan2(y, x));
+  if constexpr (adl::has_atan2<T>) {
+    using std::atan2;
+    return T(atan2(y, x));
+  } else {
+    return detail::ce_atan2(y, x);
+  }
 }
 template <class T>
 constexpr T abs(const T& x) {

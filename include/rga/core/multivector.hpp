@@ -22,14 +22,8 @@ template <class Alg, class T, shape_t Shape>
 using result_type_t = typename result_type<Alg, T, Shape>::type;
 
 namespace detail {
-// Instantiated with the name of a blade the target lacks, as characters, so that the compiler's
-// diagnostic spells it: target_type_lacks_blade<'e', '4', '1'>.
-template <char... Name>
-struct target_type_lacks_blade {
-  static constexpr bool value = false;
-};
-
-// Report<'e', '4', '1'> for the string a captureless lambda F returns at compile time.
+// Report<'e', '4', '1'> for the string a captureless lambda F returns at compile time: the
+// compilers spell a pack of chars in their diagnostics, so a report type can name blades.
 template <template <char...> class Report, class F>
 constexpr auto spell(F) {
   constexpr std::string_view v = F{}();
@@ -37,16 +31,89 @@ constexpr auto spell(F) {
       std::make_index_sequence<v.size()>{});
 }
 
+// The blade names of a shape, separated by spaces ("e41 e42 e43"), for diagnostics.
+struct spelled_shape {
+  char c[64 * 8]{};
+  std::size_t size = 0;
+};
+template <class Alg, shape_t S>
+inline constexpr spelled_shape spelled_blades = [] {
+  spelled_shape r{};
+  for (std::size_t b = 0; b < 64; ++b)
+    if (has_blade(S, b)) {
+      if (r.size != 0) r.c[r.size++] = ' ';
+      for (const char ch : blade_name<Alg>(b)) r.c[r.size++] = ch;
+    }
+  return r;
+}();
+
+// A failed conversion reads cannot_convert<value_blades<'e', '1', ' ', 'e', '4', '1'>,
+// target_type_lacks_blades<'e', '4', '1'>>: what the value holds, and what the target lacks.
+template <char...>
+struct value_blades {};
+template <char...>
+struct target_type_lacks_blades {};
+template <class Value, class Missing>
+struct cannot_convert {
+  static constexpr bool value = false;
+};
+template <template <char...> class Report, class Alg, shape_t S, std::size_t... I>
+Report<spelled_blades<Alg, S>.c[I]...> spell_shape(std::index_sequence<I...>);
+template <template <char...> class Report, class Alg, shape_t S>
+using spelled_shape_t = decltype(spell_shape<Report, Alg, S>(std::make_index_sequence<spelled_blades<Alg, S>.size>{}));
 template <class Alg, shape_t From, shape_t To>
+using shape_report =
+    cannot_convert<spelled_shape_t<value_blades, Alg, From>, spelled_shape_t<target_type_lacks_blades, Alg, From & ~To>>;
+
+template <class Target, class Source>
+inline constexpr bool shape_fits = (shape_of<Source> & ~shape_of<Target>) == 0;
+
+// Target and Source are types (not shapes), so that the compiler's "in instantiation of" line
+// names them rather than printing two masks.
+template <class Target, class Source>
 constexpr void check_shape_fits() {
-  constexpr shape_t missing = From & ~To;
-  if constexpr (missing != 0) {
-    constexpr std::size_t b = static_cast<std::size_t>(std::countr_zero(missing));
-    using report = decltype(spell<target_type_lacks_blade>([] { return blade_name<Alg>(b); }));
-    static_assert(report::value,
-                  "rga: cannot convert: the target type lacks a blade that the value holds (the blade is "
-                  "spelled out in target_type_lacks_blade<...>)");
+  using Alg = algebra_of<Source>;
+  constexpr shape_t from = shape_of<Source>, to = shape_of<Target>;
+  if constexpr ((from & ~to) != 0) {
+    using report = shape_report<Alg, from, to>;
+    if constexpr ((to & ~from) == 0) {
+      // The value holds every blade of the target and more: what X ⟇ u ⟇ X̰ written with the
+      // operators gives (its extra blades vanish only in exact arithmetic).
+      static_assert(report::value,
+                    "rga: cannot convert: the target type lacks blades that the value holds (spelled out in "
+                    "target_type_lacks_blades<...>). If the value is a sandwich Q * u * ~Q, write "
+                    "rga::sandwich(Q, u) or rga::transform(Q, u): they return u's type");
+    } else {
+      static_assert(report::value,
+                    "rga: cannot convert: the target type lacks blades that the value holds (spelled out in "
+                    "target_type_lacks_blades<...>)");
+    }
   }
+}
+
+// Scalar conversions made implicitly when a value becomes a type of another scalar: those that
+// std::is_convertible allows and a braced initialization accepts (no narrowing: float -> double,
+// double -> a Multiprecision number), and integer -> floating point (the blade constants, origin
+// and horizon are int). Any other (double -> float, double -> int) is written value_cast.
+template <class From, class To>
+concept widening_scalar = std::is_same_v<From, To> ||
+                          (std::is_convertible_v<const From&, To> &&
+                           (requires(const From& f) { To{f}; } ||
+                            (std::is_integral_v<From> && std::is_floating_point_v<To>)));
+
+// Instantiated with the two scalar types and the target, so that the diagnostic names them.
+template <class From, class To, class Target>
+struct narrowing_scalar_conversion {
+  static constexpr bool value = false;
+};
+template <class Target, class Source>
+constexpr void check_scalar_widens() {
+  using From = scalar_of<Source>;
+  using To = scalar_of<Target>;
+  if constexpr (!widening_scalar<From, To>)
+    static_assert(narrowing_scalar_conversion<From, To, Target>::value,
+                  "rga: narrowing scalar conversion (narrowing_scalar_conversion<from, to, target type>): "
+                  "write rga::value_cast<target type>(x) to convert explicitly");
 }
 }  // namespace detail
 
@@ -71,14 +138,15 @@ struct basic_multivector {
   }
   constexpr explicit basic_multivector(const std::array<T, size>& c) : coefficients(c) {}
 
-  // Implicit from any value of the same algebra whose blades this shape holds, or from an
-  // expression evaluating to one.
+  // Implicit from any value of the same algebra whose blades this shape holds and whose scalar
+  // converts without narrowing, or from an expression evaluating to one (else value_cast).
   template <value V>
     requires(!std::is_same_v<std::remove_cvref_t<V>, basic_multivector>)
   constexpr basic_multivector(const V& v) {
     check_same_algebra<basic_multivector, V>();
-    detail::check_shape_fits<Alg, shape_of<V>, Shape>();
-    assign_components(*this, v);
+    detail::check_shape_fits<basic_multivector, V>();
+    detail::check_scalar_widens<basic_multivector, V>();
+    if constexpr (detail::shape_fits<basic_multivector, V>) assign_components(*this, v);  // else: one error, not more
   }
   template <expression E>
   constexpr basic_multivector(const E& e) : basic_multivector(eval_keep<~shape_t{0}>(e)) {}
@@ -159,13 +227,24 @@ constexpr auto& set_slot(X& x) {
   return value_traits<X>::template get<Slot>(x);
 }
 
+namespace detail {
+// The explicit conversion of one coefficient (the callers have checked whether it may narrow).
+template <class To, class From>
+constexpr decltype(auto) convert_scalar(const From& x) {
+  if constexpr (std::is_same_v<From, To>)
+    return x;
+  else
+    return static_cast<To>(x);
+}
+}  // namespace detail
+
 template <class Target, value Source>
 constexpr void assign_components(Target& target, const Source& src) {
   constexpr shape_t from = shape_of<Source>, to = shape_of<Target>;
   const auto out = detail::slot_pointers(target);
   const auto in = detail::slot_pointers(src);
   [&]<std::size_t... K>(std::index_sequence<K...>) {
-    ((*out.p[slot_of(to, detail::blades_of<from>.b[K])] = *in.p[K]), ...);
+    ((*out.p[slot_of(to, detail::blades_of<from>.b[K])] = detail::convert_scalar<scalar_of<Target>>(*in.p[K])), ...);
   }(std::make_index_sequence<shape_size(from)>{});
 }
 

@@ -589,3 +589,6 @@ void transform(const X& x, plane_columns<const scalar_of<X>> in, plane_columns<s
 }
 
 }  // namespace rga
+
+// One readable error for a batch call that fits no overload above.
+#include "batch_misuse.hpp"

@@ -280,4 +280,27 @@ constexpr motor<T> line_to_line(const line<T>& k, const line<T>& l) {
   return detail::screw::root(detail::motion::parts<T>(q));
 }
 
+// Mixed scalars (a float motor with a double one, ...): the common scalar type (common_scalar_t),
+// the parameter t taken in it; the operands are converted first (a widening conversion).
+template <class A, class B>
+  requires(!std::is_same_v<A, B>)
+constexpr motor<common_scalar_t<A, B>> interpolate(const motor<A>& q1, const motor<B>& q2,
+                                                   std::type_identity_t<common_scalar_t<A, B>> t) {
+  using T = common_scalar_t<A, B>;
+  return interpolate<T>(motor<T>(q1), motor<T>(q2), t);
+}
+template <class A, class B>
+  requires(!std::is_same_v<A, B>)
+constexpr motor<common_scalar_t<A, B>> blend(const motor<A>& q1, const motor<B>& q2,
+                                             std::type_identity_t<common_scalar_t<A, B>> t) {
+  using T = common_scalar_t<A, B>;
+  return blend<T>(motor<T>(q1), motor<T>(q2), t);
+}
+template <class A, class B>
+  requires(!std::is_same_v<A, B>)
+constexpr motor<common_scalar_t<A, B>> line_to_line(const line<A>& k, const line<B>& l) {
+  using T = common_scalar_t<A, B>;
+  return line_to_line<T>(line<T>(k), line<T>(l));
+}
+
 }  // namespace rga

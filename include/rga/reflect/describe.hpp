@@ -95,16 +95,17 @@ struct named_layout {
   static constexpr std::array<std::size_t, n> member_of_slot = data.member_of_slot;
 };
 
-// Copies v into a named (or any) target, checking that no blade of v is lost. An expression is
-// evaluated first.
-template <class Target, operand V>
+// Copies v into a named (or any) target, checking that no blade of v is lost and, unless
+// Explicit (value_cast), that the scalar does not narrow. An expression is evaluated first.
+template <bool Explicit = false, class Target, operand V>
 constexpr void convert_into(Target& target, const V& v) {
   if constexpr (expression<V>) {
-    convert_into(target, eval_keep<~shape_t{0}>(v));
+    convert_into<Explicit>(target, eval_keep<~shape_t{0}>(v));
   } else {
     check_same_algebra<Target, V>();
-    check_shape_fits<algebra_of<V>, shape_of<V>, shape_of<Target>>();
-    assign_components(target, v);
+    check_shape_fits<Target, V>();
+    if constexpr (!Explicit) check_scalar_widens<Target, V>();
+    if constexpr (shape_fits<Target, V>) assign_components(target, v);  // else: one error, not more
   }
 }
 
@@ -136,12 +137,13 @@ struct value_traits<S> {
   }
 };
 
-// Converts any value to a target type that holds all its blades: the way to get an adapted
-// struct (which has no converting constructor) out of a computation.
+// Converts any value to a target type that holds all its blades, with any scalar conversion
+// (static_cast of each coefficient, narrowing included): the way to get an adapted struct (which
+// has no converting constructor) out of a computation, and to go from double to float.
 template <class Target, operand V>
 constexpr Target value_cast(const V& v) {
   Target t{};
-  detail::convert_into(t, v);
+  detail::convert_into<true>(t, v);
   return t;
 }
 

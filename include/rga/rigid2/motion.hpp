@@ -359,7 +359,7 @@ constexpr motor<T> sqrt(const motor<T>& q) {
 // the constant-speed rotation about the fixed center of Q2 ⟇ Q̰1 (or the translation), the shorter
 // way round.
 template <class T>
-constexpr motor<T> interpolate(const motor<T>& q1, const motor<T>& q2, T t) {
+constexpr motor<T> interpolate(const motor<T>& q1, const motor<T>& q2, std::type_identity_t<T> t) {
   const motor<T> a = unitize(q1), b = unitize(q2);
   const motor<T> d = geometric_antiproduct(b, antireverse(a));
   const point<T> l = log(d);
@@ -370,10 +370,33 @@ constexpr motor<T> interpolate(const motor<T>& q1, const motor<T>& q2, T t) {
 // from Q1's (the shorter way). Every value of non-zero weight is a motor in 2D, so no constraint
 // is needed.
 template <class T>
-constexpr motor<T> blend(const motor<T>& q1, const motor<T>& q2, T t) {
+constexpr motor<T> blend(const motor<T>& q1, const motor<T>& q2, std::type_identity_t<T> t) {
   const T s = q1.z * q2.z + q1.w * q2.w;
   const motor<T> b = s < T(0) ? motor<T>(-q2) : q2;
   return unitize(motor<T>((T(1) - t) * unitize(q1) + t * unitize(b)));
+}
+
+// Mixed scalars (a float motor with a double one, ...): the common scalar type (common_scalar_t),
+// the parameter t taken in it; the operands are converted first (a widening conversion).
+template <class A, class B>
+  requires(!std::is_same_v<A, B>)
+constexpr motor<common_scalar_t<A, B>> interpolate(const motor<A>& q1, const motor<B>& q2,
+                                                   std::type_identity_t<common_scalar_t<A, B>> t) {
+  using T = common_scalar_t<A, B>;
+  return interpolate<T>(motor<T>(q1), motor<T>(q2), t);
+}
+template <class A, class B>
+  requires(!std::is_same_v<A, B>)
+constexpr motor<common_scalar_t<A, B>> blend(const motor<A>& q1, const motor<B>& q2,
+                                             std::type_identity_t<common_scalar_t<A, B>> t) {
+  using T = common_scalar_t<A, B>;
+  return blend<T>(motor<T>(q1), motor<T>(q2), t);
+}
+template <class A, class B>
+  requires(!std::is_same_v<A, B>)
+constexpr motor<common_scalar_t<A, B>> line_to_line(const line<A>& k, const line<B>& l) {
+  using T = common_scalar_t<A, B>;
+  return line_to_line<T>(line<T>(k), line<T>(l));
 }
 
 }  // namespace rga::planar
