@@ -282,6 +282,7 @@ constexpr motor<T> line_to_line(const line<T>& k, const line<T>& l) {
 
 // Mixed scalars (a float motor with a double one, ...): the common scalar type (common_scalar_t),
 // the parameter t taken in it; the operands are converted first (a widening conversion).
+// Preconditions: those of the single-type overloads above.
 template <class A, class B>
   requires(!std::is_same_v<A, B>)
 constexpr motor<common_scalar_t<A, B>> interpolate(const motor<A>& q1, const motor<B>& q2,
