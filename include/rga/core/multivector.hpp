@@ -65,6 +65,20 @@ template <class Alg, shape_t From, shape_t To>
 using shape_report =
     cannot_convert<spelled_shape_t<value_blades, Alg, From>, spelled_shape_t<target_type_lacks_blades, Alg, From & ~To>>;
 
+// A value of the wrong shape for a type or a function fixed to one (sandwich_operator):
+// shape_mismatch<expected_blades<...>, given_blades<...>>.
+template <char...>
+struct expected_blades {};
+template <char...>
+struct given_blades {};
+template <class Expected, class Given>
+struct shape_mismatch {
+  static constexpr bool value = false;
+};
+template <class Alg, shape_t Expected, shape_t Given>
+using shape_mismatch_report =
+    shape_mismatch<spelled_shape_t<expected_blades, Alg, Expected>, spelled_shape_t<given_blades, Alg, Given>>;
+
 template <class Target, class Source>
 inline constexpr bool shape_fits = (shape_of<Source> & ~shape_of<Target>) == 0;
 

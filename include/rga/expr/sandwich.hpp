@@ -130,14 +130,18 @@ struct sandwich_operator {
   template <value X>
   constexpr explicit sandwich_operator(const X& x) {
     static_assert(std::is_same_v<algebra_of<X>, Alg>, "rga: sandwich_operator built from a value of another algebra");
-    static_assert(shape_of<X> == SX, "rga: sandwich_operator built from an operator of another shape");
+    if constexpr (shape_of<X> != SX)
+      static_assert(detail::shape_mismatch_report<Alg, SX, shape_of<X>>::value,
+                    "rga: sandwich_operator built from an operator of another shape (the blades in shape_mismatch<...>)");
     plan::template eval_cells<T>(std::tie(x), cells);
   }
 
   // X ⟇ u ⟇ ~X for one operand of shape SU: the kernel's second stage.
   template <value U>
   constexpr auto operator()(const U& u) const {
-    static_assert(shape_of<U> == SU, "rga: sandwich_operator applied to an operand of another shape");
+    if constexpr (shape_of<U> != SU)
+      static_assert(detail::shape_mismatch_report<Alg, SU, shape_of<U>>::value,
+                    "rga: sandwich_operator applied to an operand of another shape (the blades in shape_mismatch<...>)");
     return plan::template eval_result<common_scalar_t<T, scalar_of<U>>>(cells, u);
   }
 };
