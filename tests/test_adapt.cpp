@@ -314,7 +314,7 @@ TEST_CASE("named user types of a named type's shape: results in the user's type"
 
   // A Vec4f (members in another order than the basis) moved by a float motor: a Vec4f, equal to
   // the named type's result.
-  const motor<float> qf(q);
+  const motor<float> qf = rga::value_cast<motor<float>>(q);
   const Vec4f a{1, 0.5f, -2, 3};
   const auto b = rga::transform(qf, a);
   static_assert(std::is_same_v<decltype(b), const Vec4f>);
@@ -362,7 +362,7 @@ TEST_CASE("the batch transform over spans of user types", "[adapt]") {
   CHECK_THROWS_AS(rga::transform(q, std::span<const Vec3>(in), std::span<Vec3>(out).first(299)), rga::precondition_error);
 
   // One member per blade, float.
-  const motor<float> qf(q);
+  const motor<float> qf = rga::value_cast<motor<float>>(q);
   std::vector<Vec4f> a(37), b(37);
   for (auto& v : a) v = {1, float(d(gen)), float(d(gen)), float(d(gen))};
   rga::transform(qf, std::span<const Vec4f>(a), std::span<Vec4f>(b));
