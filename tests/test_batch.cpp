@@ -165,12 +165,65 @@ TEST_CASE("batch transform sizes are checked", "[batch]") {
   const auto q = ref::motion::random_motor<double>(r);
   std::vector<point<double>> in(5), out(4);
   CHECK_THROWS_AS(transform(q, in, out), precondition_error);
+  CHECK_THROWS_WITH(transform(q, in, out), Catch::Contains("sizes differ"));
+  std::vector<double> a(5), b(5), c(5), d(4);
+  CHECK_THROWS_WITH(transform(q, point_columns<const double>{a, b, c}, point_columns<double>{a, b, d}), Catch::Contains("sizes differ"));
   std::vector<double> x(5), y(5), z(4), o(5);
   CHECK_THROWS_AS(transform(q, point_columns<const double>{x, y, z}, point_columns<double>{o, o, o}), precondition_error);
   std::vector<double> x4(4);
   CHECK_THROWS_AS(transform(q, point_columns<const double>{x, y, x}, point_columns<double>{x4, x4, x4}), precondition_error);
   // a plane has no implicit w
   CHECK_THROWS_AS(transform(q, plane_columns<const double>{x, y, x, {}}, plane_columns<double>{o, o, o, {}}), precondition_error);
+}
+
+// An output that overlaps its input other than exactly in place is refused before anything is
+// written; exactly in place (also with the columns permuted) is exact.
+TEST_CASE("batch transform refuses overlapping outputs and allows exactly in place", "[batch]") {
+  rng r(74);
+  const auto q = ref::motion::random_motor<double>(r);
+  const std::size_t n = 9;
+  std::vector<point<double>> buf(n + 1);
+  for (auto& p : buf) p = random_point<double>(r);
+  const auto before = buf;
+  const auto overlaps = Catch::Contains("overlaps");
+  // shifted by one item, either way
+  CHECK_THROWS_WITH(transform(q, std::span<const point<double>>(buf.data(), n), std::span<point<double>>(buf.data() + 1, n)), overlaps);
+  CHECK_THROWS_WITH(transform(q, std::span<const point<double>>(buf.data() + 1, n), std::span<point<double>>(buf.data(), n)), overlaps);
+  for (std::size_t i = 0; i <= n; ++i) CHECK(buf[i] == before[i]);  // nothing written
+  // disjoint neighbours in one array are fine
+  transform(q, std::span<const point<double>>(buf.data(), 5), std::span<point<double>>(buf.data() + 5, 5));
+  for (std::size_t i = 0; i < 5; ++i) CHECK(near_value(buf[5 + i], transform(q, buf[i]), tolerance<double>()));
+
+  std::vector<double> x(n + 1), y(n + 1), z(n + 1), w(n + 1);
+  for (std::size_t i = 0; i <= n; ++i) x[i] = r.uniform(-5, 5), y[i] = r.uniform(-5, 5), z[i] = r.uniform(-5, 5), w[i] = r.uniform(0.5, 2);
+  using cin = point_columns<const double>;
+  using cout = point_columns<double>;
+  const std::span<double> xs(x.data(), n), ys(y.data(), n), zs(z.data(), n), ws(w.data(), n);
+  const std::span<double> x1(x.data() + 1, n);
+  CHECK_THROWS_WITH(transform(q, cin{xs, ys, zs, ws}, cout{x1, ys, zs, ws}), overlaps);  // out.x = in.x one item on
+  std::vector<double> o(n), o2(n);
+  CHECK_THROWS_WITH(transform(q, cin{xs, ys, zs, ws}, cout{o, o, o2, {}}), overlaps);  // two outputs in one array
+  // lines: out.mz overlaps in.vx shifted
+  std::vector<double> big(7 * n);
+  std::span<double> c[6];
+  for (std::size_t k = 0; k < 6; ++k) c[k] = std::span<double>(big.data() + k * n, n);
+  const std::span<double> shifted(big.data() + 1, n);
+  CHECK_THROWS_WITH(transform(q, line_columns<const double>{c[0], c[1], c[2], c[3], c[4], c[5]},
+                              line_columns<double>{c[1], c[2], c[3], c[4], c[5], shifted}),
+                    overlaps);
+  // exactly in place with the columns permuted (out.x is in.y's array, out.y in.x's): the same
+  // numbers as into separate arrays
+  const double x_end = x[n];
+  std::vector<double> ex(n), ey(n), ez(n), ew(n);
+  transform(q, cin{xs, ys, zs, ws}, cout{ex, ey, ez, ew});
+  transform(q, cin{xs, ys, zs, ws}, cout{ys, xs, zs, ws});
+  for (std::size_t i = 0; i < n; ++i) {
+    CHECK(y[i] == ex[i]);
+    CHECK(x[i] == ey[i]);
+    CHECK(z[i] == ez[i]);
+    CHECK(w[i] == ew[i]);
+  }
+  CHECK(x[n] == x_end);
 }
 
 // The per-item cost is the second stage of the sandwich alone: one multiply per non-zero cell of
@@ -206,8 +259,8 @@ TEST_CASE("batch transform costs one multiply per cell of the motor's linear map
   CHECK(per_item(items(line<C>(C(1), C(2), C(3), C(4), C(5), C(6)))) == rga_test::op_counts{27, 21, 0, 0});
   CHECK(per_item(items(plane<C>(C(1), C(2), C(3), C(4)))) == rga_test::op_counts{13, 9, 0, 0});
   CHECK(per_item([&](std::size_t k) {
-          std::vector<C> x(k, C(1)), o(k);
-          transform(q, point_columns<const C>{x, x, x}, point_columns<C>{o, o, o});
+          std::vector<C> x(k, C(1)), o1(k), o2(k), o3(k);
+          transform(q, point_columns<const C>{x, x, x}, point_columns<C>{o1, o2, o3});
         }) == rga_test::op_counts{9, 9, 0, 0});
 }
 

@@ -15,8 +15,13 @@
 // speed at -O2, where the optimizer's cost model does not vectorize the scalar loop. Scalars that are not float
 // or double (Boost.Multiprecision, counting scalars) run the same code one item at a time.
 //
-// Preconditions (rga::precondition reasons): every column and span of a call has the same size;
-// in and out are either the same arrays (in place) or do not overlap. X is unit, as for the
+// Preconditions (rga::precondition reasons), checked in every build (a few pointer comparisons
+// per call): every column and span of a call has the same size (batch_sizes_must_match); in and
+// out are either the same arrays (in place) or do not overlap (batch_output_overlaps_input).
+// When they are broken without RGA_THROW_ON_PRECONDITION (and NDEBUG, so that assert is off):
+// mismatched sizes are clamped to the shortest column or span (the first n items are moved,
+// nothing past any array is read or written); an overlapping output has its first n items set
+// to NaN (nothing else is written). X is unit, as for the
 // single-item transform (ops/transform.hpp): then the result equals transform(X, u) item by item
 // (to rounding). Points given as x, y, z columns without w are unit points (w = 1); out.w, if
 // empty, is not written.
@@ -25,6 +30,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <type_traits>
 #include <utility>
@@ -40,6 +46,10 @@ namespace rga {
 namespace precondition {
 struct batch_sizes_must_match {
   static constexpr const char* what = "rga::transform (batch): the input and output sizes differ";
+};
+struct batch_output_overlaps_input {
+  static constexpr const char* what =
+      "rga::transform (batch): the output overlaps the input (or another output column) other than exactly in place";
 };
 }  // namespace precondition
 
@@ -145,7 +155,7 @@ inline constexpr bool lane_scalar = false;
 template <class T, std::size_t N>
 struct slot_columns {
   std::array<T*, N> slot{};
-  std::size_t size = 0;
+  std::size_t size = 0;      // the shortest non-missing column's
   bool sizes_match = true;  // every non-missing column has `size` items
 };
 
@@ -165,10 +175,49 @@ constexpr auto columns_by_slot(const Columns<T>& c) {
     const std::size_t k = layout::member_of_slot[s];
     const auto& col = members[k];
     const bool may_be_missing = std::is_same_v<Columns<T>, point_columns<T>> && k == 3;  // a point's w
-    r.slot[s] = col.empty() && may_be_missing ? nullptr : col.data();
-    if (col.size() != r.size && !(col.empty() && may_be_missing)) r.sizes_match = false;
+    const bool missing = col.empty() && may_be_missing;
+    r.slot[s] = missing ? nullptr : col.data();
+    if (missing) continue;
+    if (col.size() != r.size) r.sizes_match = false;
+    if (col.size() < r.size) r.size = col.size();
   }
   return r;
+}
+
+// Whether n items of a at p and n items at q share a byte. Compared as integers: the arrays may
+// be unrelated objects, where < on the pointers themselves is unspecified.
+template <class A, class B>
+bool overlap(const A* p, const B* q, std::size_t n) {
+  const auto a = reinterpret_cast<std::uintptr_t>(p), b = reinterpret_cast<std::uintptr_t>(q);
+  return n != 0 && p != nullptr && q != nullptr && a < b + n * sizeof(B) && b < a + n * sizeof(A);
+}
+
+// The loops read every input slot of an item (or of a vector of items) before they write its
+// results, so an output column may be exactly an input column (in place, in any slot); any other
+// overlap, or two output columns that overlap, would write what is still to be read.
+template <class T, std::size_t N>
+bool columns_overlap(const slot_columns<const T, N>& in, const slot_columns<T, N>& out, std::size_t n) {
+  for (std::size_t k = 0; k < N; ++k) {
+    for (std::size_t j = 0; j < N; ++j)
+      if (out.slot[k] != in.slot[j] && overlap(out.slot[k], in.slot[j], n)) return true;
+    for (std::size_t j = 0; j < k; ++j)
+      if (overlap(out.slot[k], out.slot[j], n)) return true;
+  }
+  return false;
+}
+
+// What a refused call leaves in its output (release builds): NaN, never stale finite values.
+template <class T>
+void poison(T* p, std::size_t n) {
+  if constexpr (std::numeric_limits<T>::has_quiet_NaN)
+    if (p != nullptr)
+      for (std::size_t i = 0; i < n; ++i) p[i] = std::numeric_limits<T>::quiet_NaN();
+}
+template <class U>
+void poison_items(std::span<U> out) {
+  using T = scalar_of<U>;
+  if constexpr (std::numeric_limits<T>::has_quiet_NaN)
+    for (U& u : out) u = detail::map_coefficients<T>(u, [](const T&) { return std::numeric_limits<T>::quiet_NaN(); });
 }
 
 template <class L, class T>
@@ -540,34 +589,55 @@ void run_items(const X& x, std::span<const U> in, std::span<U> out) {
 
 }  // namespace detail::batch
 
+namespace detail::batch {
+template <class X, class U>
+void transform_items(const X& x, std::span<const U> in, std::span<U> out) {
+  expects<precondition::batch_sizes_must_match>(in.size() == out.size());
+  const std::size_t n = in.size() < out.size() ? in.size() : out.size();  // the clamp (release builds)
+  const bool overlaps = in.data() != out.data() && overlap(in.data(), out.data(), n);
+  expects<precondition::batch_output_overlaps_input>(!overlaps);
+  if (overlaps) return poison_items(out.first(n));
+  run_items(x, in.first(n), out.first(n));
+}
+}  // namespace detail::batch
+
 // Items in an array (array of structures).
 template <value X>
   requires rigid_operator<X>
 void transform(const X& x, std::span<const point<scalar_of<X>>> in, std::span<point<scalar_of<X>>> out) {
-  expects<precondition::batch_sizes_must_match>(in.size() == out.size());
-  detail::batch::run_items(x, in, out);
+  detail::batch::transform_items(x, in, out);
 }
 template <value X>
   requires rigid_operator<X>
 void transform(const X& x, std::span<const line<scalar_of<X>>> in, std::span<line<scalar_of<X>>> out) {
-  expects<precondition::batch_sizes_must_match>(in.size() == out.size());
-  detail::batch::run_items(x, in, out);
+  detail::batch::transform_items(x, in, out);
 }
 template <value X>
   requires rigid_operator<X>
 void transform(const X& x, std::span<const plane<scalar_of<X>>> in, std::span<plane<scalar_of<X>>> out) {
-  expects<precondition::batch_sizes_must_match>(in.size() == out.size());
-  detail::batch::run_items(x, in, out);
+  detail::batch::transform_items(x, in, out);
 }
 
 namespace detail::batch {
 template <template <class> class Named, template <class> class Columns, class X>
 void transform_columns(const X& x, const Columns<const scalar_of<X>>& in, const Columns<scalar_of<X>>& out) {
-  using N = Named<scalar_of<X>>;
+  using T = scalar_of<X>;
+  using N = Named<T>;
   const auto i = columns_by_slot<N>(in);
   const auto o = columns_by_slot<N>(out);
   expects<precondition::batch_sizes_must_match>(i.sizes_match && o.sizes_match && i.size == o.size);
-  run_columns<X, shape_of<N>>(x, i, o);
+  // the clamp (release builds): the shortest column of either side
+  const std::size_t n = i.size < o.size ? i.size : o.size;
+  auto in_n = i;
+  auto out_n = o;
+  in_n.size = out_n.size = n;
+  const bool overlaps = columns_overlap(in_n, out_n, n);
+  expects<precondition::batch_output_overlaps_input>(!overlaps);
+  if (overlaps) {
+    for (T* p : out_n.slot) poison(p, n);
+    return;
+  }
+  run_columns<X, shape_of<N>>(x, in_n, out_n);
 }
 }  // namespace detail::batch
 
