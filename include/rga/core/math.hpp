@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <type_traits>
 
 namespace rga::math {
@@ -130,6 +131,27 @@ constexpr T atan2(const T& y, const T& x) {
 template <class T>
 constexpr T abs(const T& x) {
   return detail::cabs(x);
+}
+
+// A quiet NaN (0 for a type without one): the documented result of a refused call in a release
+// build. epsilon: numeric_limits' (0 for a type without limits, e.g. exact rationals).
+template <class T>
+constexpr T quiet_nan() {
+  if constexpr (std::numeric_limits<T>::has_quiet_NaN)
+    return std::numeric_limits<T>::quiet_NaN();
+  else
+    return T(0);
+}
+template <class T>
+constexpr T epsilon() {
+  if constexpr (std::numeric_limits<T>::is_specialized)
+    return std::numeric_limits<T>::epsilon();
+  else
+    return T(0);
+}
+template <class T>
+constexpr bool isnan(const T& x) {
+  return x != x;
 }
 
 }  // namespace rga::math

@@ -93,6 +93,14 @@ constexpr matrix4<T> motor_matrix(T vx, T vy, T vz, T vw, T mx, T my, T mz, T mw
            {zero, zero, zero, T(xx + yy + zz + ww)}}};
 }
 
+template <class T, std::size_t N>
+constexpr T cube_of_largest(const std::array<std::array<T, N>, N>& r) {
+  T big(0);
+  for (const auto& row : r)
+    for (const T& x : row) big = math::abs(x) > big ? math::abs(x) : big;
+  return T(big * big * big);
+}
+
 template <class T>
 struct quaternion_translation {
   T vx, vy, vz, vw, mx, my, mz, mw;
@@ -110,7 +118,16 @@ constexpr quaternion_translation<T> from_matrix(const matrix4<T>& mat) {
   const T tx = mat[0][3] / s, ty = mat[1][3] / s, tz = mat[2][3] / s;
   const T det = r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1]) - r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0]) +
                 r[0][2] * (r[1][0] * r[2][1] - r[1][1] * r[2][0]);
-  expects<Reason>(det > T(0));
+  // det > 0 beyond rounding: a singular R (zero, rank 1 or 2) has a computed det of either sign
+  // up to about 6 ε max|r|³ (six products of three entries), so anything below 16 ε max|r|³ is
+  // refused (scale-invariant: a rotation has det / max|r|³ ≥ 1). A NaN goes on: NaN in, NaN out.
+  const T tol = T(T(16) * math::epsilon<T>() * cube_of_largest(r));
+  expects<Reason>(!(det <= tol));
+  if (det <= tol || s == T(0)) {
+    // refused (release builds): NaN, not the motor of some other matrix
+    const T nan = math::quiet_nan<T>();
+    return {nan, nan, nan, nan, nan, nan, nan, nan};
+  }
 
   const T one(1), four(4);
   const T trace = r[0][0] + r[1][1] + r[2][2];

@@ -115,9 +115,39 @@ constexpr T norm3(const vec3<T>& a) {
   return T(big * math::sqrt(T(x * x + y * y + z * z)));
 }
 
+// NaN in any component (x != x only for NaN). norm3's comparisons skip a NaN beside zeros, so the
+// functions that branch on a zero norm test for it first: NaN in, NaN out.
+template <class T>
+constexpr bool has_nan(const vec3<T>& a) {
+  return a.x != a.x || a.y != a.y || a.z != a.z;
+}
+template <class T>
+constexpr T nan_value() {
+  return math::quiet_nan<T>();
+}
+
 template <class T>
 constexpr vec3<T> divided(const vec3<T>& a, const T& s) {
   return {T(a.x / s), T(a.y / s), T(a.z / s)};
+}
+
+// a / ‖a‖○ for a line of any finite scale: divided by its largest direction component first, so
+// the squares of the norm neither overflow nor underflow. zero: the direction is 0 (not NaN).
+template <class T>
+struct unit_line_result {
+  line<T> value;
+  bool zero;
+};
+template <class T>
+constexpr unit_line_result<T> unit_line(const line<T>& a) {
+  const vec3<T> v{a.vx, a.vy, a.vz};
+  T big = math::abs(a.vx) > math::abs(a.vy) ? math::abs(a.vx) : math::abs(a.vy);
+  big = math::abs(a.vz) > big ? math::abs(a.vz) : big;
+  if (has_nan(v)) big = nan_value<T>();
+  if (big == T(0)) return {a, true};
+  const line<T> b(T(a.vx / big), T(a.vy / big), T(a.vz / big), T(a.mx / big), T(a.my / big), T(a.mz / big));
+  const T n = math::sqrt(T(b.vx * b.vx + b.vy * b.vy + b.vz * b.vz));  // in [1, √3]
+  return {line<T>(T(b.vx / n), T(b.vy / n), T(b.vz / n), T(b.mx / n), T(b.my / n), T(b.mz / n)), false};
 }
 
 // The parts of Q / ‖Q‖○, negated when its vw is negative (Principal): the representative of the
@@ -176,7 +206,8 @@ constexpr motor<T> exp(const line<T>& b) {
   using namespace detail::screw;
   const vec3<T> bv{b.vx, b.vy, b.vz}, bm{b.mx, b.my, b.mz};
   const T phi = norm3(bv);
-  if (phi == T(0)) return motor<T>(T(0), T(0), T(0), T(1), b.mx, b.my, b.mz, T(0));
+  if (phi == T(0) && !has_nan(bv)) return motor<T>(T(0), T(0), T(0), T(1), b.mx, b.my, b.mz, T(0));
+  if (phi == T(0)) return motor<T>(nan_value<T>(), T(0), T(0), nan_value<T>(), b.mx, b.my, b.mz, T(0));
   const vec3<T> n = divided(bv, phi);
   const T delta = dot(n, bm);
   const T s = math::sin(phi), c = math::cos(phi);
@@ -212,6 +243,8 @@ constexpr screw_params<T> screw_parameters(const motor<T>& q) {
   const auto u = unit_parts<true>(q);
   const T s = norm3(u.v);
   if (s == T(0)) {
+    if (has_nan(u.v) || has_nan(u.m) || u.mw != u.mw)
+      return {line<T>(nan_value<T>(), T(0), T(0), T(0), T(0), T(0)), nan_value<T>(), nan_value<T>()};
     const T t = norm3(u.m);
     if (t == T(0)) return {line<T>(T(0), T(0), T(1), T(0), T(0), T(0)), T(0), T(0)};
     const vec3<T> d = divided(u.m, t);
@@ -263,21 +296,57 @@ constexpr motor<T> blend(const motor<T>& q1, const motor<T>& q2, std::type_ident
 }
 
 // The unit motor that carries the line k onto the line l, orientation included: transform(R, k̂) = l̂.
-// It is the square root of l̂ ⟇ k̰̂ = −(l̂ ⟇ k̂) (the talk's l ⟇ k, the same motion: the half turn about
-// k, then about l, i.e. the screw about their common perpendicular through twice their angle α and
-// twice their distance) that has vw ≥ 0 and squares to it exactly: (𝟙 + l̂ ⟇ k̰̂) ⟇ z^(−1/2) as in
+// It is the square root of Q = l̂ ⟇ k̰̂ = −(l̂ ⟇ k̂) (the talk's l ⟇ k, the same motion: the half turn
+// about k, then about l, i.e. the screw about their common perpendicular through twice their angle
+// α and twice their distance) that has vw ≥ 0 and squares to it exactly: (𝟙 + Q) ⟇ z^(−1/2) as in
 // sqrt, with 1 + vw = 1 + cos α > 0. For α ≤ π/2 it is sqrt(l ⟇ k); for α > π/2 the principal root
 // would carry k onto l reversed, and this one turns through α > π/2. Intersecting lines give a
 // rotation about the normal through the crossing point, parallel lines a translation, equal lines
-// the identity. Preconditions: both lines have non-zero weight and their directions are not
-// opposite (cos α > −1).
+// the identity.
+//
+// 𝟙 + Q is not formed as 𝟙 + (l̂ ⟇ k̰̂): for nearly opposite lines 1 + vw = 1 + cos α cancels
+// (at α = π − 1e-6, 5e-13 from two numbers of size 1, so rounding leaves 2e-4 of it in double and
+// nothing in float). Since k̂ ⟇ k̰̂ = 𝟙 for a unit line (v·m = 0), 𝟙 + Q = (l̂ + k̂) ⟇ k̰̂: the
+// bisector's sum l̂ + k̂, whose small direction 2 cos(α/2) is a difference of rounded unit
+// components (no cancellation against 1), times k̰̂. Its weight norm is |v̂_k + v̂_l| = √(2 + 2 vw),
+// so R = (𝟙 + Q)/N ⟇ (𝟙 − mw/N² 1) with N that norm, as in sqrt's general form.
+//
+// Preconditions: both lines have non-zero weight (at any scale: each is divided by its largest
+// direction component before its norm is taken), and their directions are not opposite: the
+// unit directions carry up to 3 roundings each (≤ 1.5 ε in the sum's length), so a sum shorter
+// than 4 ε may be an exact zero, with no rotation axis; that is refused. NaN in, NaN out.
+namespace detail::screw {
 template <class T>
 constexpr motor<T> line_to_line(const line<T>& k, const line<T>& l) {
-  const line<T> kh = detail::unitized_by_weight<precondition::line_to_line_needs_nonzero_weight>(k);
-  const line<T> lh = detail::unitized_by_weight<precondition::line_to_line_needs_nonzero_weight>(l);
-  const motor<T> q = geometric_antiproduct(lh, antireverse(kh));
-  expects<precondition::line_to_line_needs_lines_not_opposite>(T(1) + q.vw > T(0));
-  return detail::screw::root(detail::motion::parts<T>(q));
+  const auto kh = unit_line(k), lh = unit_line(l);
+  expects<precondition::line_to_line_needs_nonzero_weight>(!(kh.zero || lh.zero));
+  const line<T> h(kh.value.vx + lh.value.vx, kh.value.vy + lh.value.vy, kh.value.vz + lh.value.vz,
+                  kh.value.mx + lh.value.mx, kh.value.my + lh.value.my, kh.value.mz + lh.value.mz);
+  const T sum = norm3(vec3<T>{h.vx, h.vy, h.vz});  // 2 cos(α/2)
+  const bool opposite = sum <= T(T(4) * math::epsilon<T>());
+  expects<precondition::line_to_line_needs_lines_not_opposite>(!opposite);
+  if (kh.zero || lh.zero || opposite) return motor<T>(nan_value<T>(), T(0), T(0), nan_value<T>(), T(0), T(0), T(0), T(0));
+  const motor<T> p = geometric_antiproduct(h, antireverse(kh.value));  // 𝟙 + Q
+  const T n = norm3(vec3<T>{norm3(vec3<T>{p.vx, p.vy, p.vz}), p.vw, T(0)});
+  const T c = T(p.mw / n / n);
+  return motor<T>(T(p.vx / n), T(p.vy / n), T(p.vz / n), T(p.vw / n), T((p.mx - c * p.vx) / n), T((p.my - c * p.vy) / n),
+                  T((p.mz - c * p.vz) / n), T(p.mw / T(T(2) * n)));
+}
+}  // namespace detail::screw
+
+template <class T>
+constexpr motor<T> line_to_line(const line<T>& k, const line<T>& l) {
+  if constexpr (std::is_same_v<T, float>) {
+    // in double: the unit directions' roundings (≈ ε/2 each) would otherwise be all that is left
+    // of a bisector sum of size 2 cos(α/2), e.g. 6 % of it for lines π − 1e-6 apart; the float
+    // inputs are exact in double, so the result is the float geometry's, rounded once
+    const auto wide = [](const line<float>& a) { return line<double>(a.vx, a.vy, a.vz, a.mx, a.my, a.mz); };
+    const motor<double> r = detail::screw::line_to_line(wide(k), wide(l));
+    return motor<float>(float(r.vx), float(r.vy), float(r.vz), float(r.vw), float(r.mx), float(r.my), float(r.mz),
+                        float(r.mw));
+  } else {
+    return detail::screw::line_to_line(k, l);
+  }
 }
 
 }  // namespace rga

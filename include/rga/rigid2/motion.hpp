@@ -46,6 +46,7 @@
 
 #include <array>
 #include <cstddef>
+#include <type_traits>
 
 #include "../core/arithmetic.hpp"
 #include "../core/math.hpp"
@@ -156,14 +157,45 @@ constexpr motor<common_scalar_t<A, B>> motor_from_points(const point<A>& q, cons
 
 // The unit motor that carries the oriented line k onto the oriented line l: the rotation about
 // k ∨ l through the angle from k's normal to l's (a translation across them for parallel lines),
-// 𝟙 + l̂ ⟇ k̂ unitized (the half of l̂ ⟇ k̂ that keeps orientations). Precondition: l is not k
-// reversed nor antiparallel to it (then every half turn about a point midway carries k onto l).
+// 𝟙 + l̂ ⟇ k̂ unitized (the half of l̂ ⟇ k̂ that keeps orientations). Formed as (l̂ + k̂) ⟇ k̂, equal
+// since k̂ ⟇ k̂ = 𝟙 for a unit line: for nearly opposite lines 𝟙 + l̂ ⟇ k̂ would cancel 1 + cos α,
+// while the bisector sum l̂ + k̂ only subtracts rounded unit components (3D's line_to_line, top of
+// its comment). Each line is divided by its largest normal component before its norm is taken
+// (any finite scale). Precondition: l is not k reversed nor antiparallel to it (then every half
+// turn about a point midway carries k onto l): a normal sum shorter than 4 ε, which rounding
+// cannot tell from zero, is refused (NaN in release builds). NaN in, NaN out.
+namespace detail {
 template <class T>
 constexpr motor<T> line_to_line(const line<T>& k, const line<T>& l) {
-  const line<T> kh = detail::unitized<precondition::reflection_needs_nonzero_weight>(k);
-  const line<T> lh = detail::unitized<precondition::reflection_needs_nonzero_weight>(l);
-  const motor<T> q = motor<T>(geometric_antiproduct(lh, kh)) + e123;
+  const auto unit = [](const line<T>& a) {
+    const T big = math::abs(a.x) > math::abs(a.y) ? math::abs(a.x) : math::abs(a.y);
+    const bool nan = a.x != a.x || a.y != a.y;
+    rga::expects<precondition::reflection_needs_nonzero_weight>(!(big == T(0)) || nan);
+    const T d = nan ? math::quiet_nan<T>() : big;
+    const line<T> b(T(a.x / d), T(a.y / d), T(a.z / d));
+    const T n = math::sqrt(T(b.x * b.x + b.y * b.y));
+    return line<T>(T(b.x / n), T(b.y / n), T(b.z / n));
+  };
+  const line<T> kh = unit(k), lh = unit(l);
+  const line<T> h(T(kh.x + lh.x), T(kh.y + lh.y), T(kh.z + lh.z));
+  const T sum = math::sqrt(T(h.x * h.x + h.y * h.y));  // 2 cos(α/2) ≤ 2: no overflow
+  const bool opposite = sum <= T(T(4) * math::epsilon<T>());
+  rga::expects<precondition::line_to_line_needs_lines_not_opposite>(!opposite);
+  if (opposite) return motor<T>(math::quiet_nan<T>(), math::quiet_nan<T>(), math::quiet_nan<T>(), math::quiet_nan<T>());
+  const motor<T> q(geometric_antiproduct(h, kh));
   return detail::unitized<precondition::line_to_line_needs_lines_not_opposite>(q);
+}
+}  // namespace detail
+template <class T>
+constexpr motor<T> line_to_line(const line<T>& k, const line<T>& l) {
+  if constexpr (std::is_same_v<T, float>) {
+    // in double, as 3D's: the float inputs are exact there, the result is rounded once
+    const motor<double> r =
+        detail::line_to_line(line<double>(k.x, k.y, k.z), line<double>(l.x, l.y, l.z));
+    return motor<float>(float(r.x), float(r.y), float(r.z), float(r.w));
+  } else {
+    return detail::line_to_line(k, l);
+  }
 }
 
 // ---- transform ---------------------------------------------------------------------------
@@ -278,7 +310,15 @@ constexpr motor<T> motor_from_matrix(const matrix3<T>& m) {
   const T s = m[2][2];
   rga::expects<precondition::matrix_needs_nonzero_corner>(!(s == T(0)));
   const T r00 = m[0][0] / s, r01 = m[0][1] / s, r10 = m[1][0] / s, r11 = m[1][1] / s;
-  rga::expects<precondition::motor_from_matrix_needs_positive_determinant>(r00 * r11 - r01 * r10 > T(0));
+  // |det| beyond rounding: a singular 2×2 part has a computed det up to about 2 ε max|r|², so
+  // below 8 ε max|r|² is refused (scale-invariant; a rotation has |det| / max|r|² ≥ 1). NaN goes on.
+  const T det = (r00 * r11 - r01 * r10);
+  T big = math::abs(r00) > math::abs(r01) ? math::abs(r00) : math::abs(r01);
+  big = math::abs(r10) > big ? math::abs(r10) : big;
+  big = math::abs(r11) > big ? math::abs(r11) : big;
+  const T tol = T(T(8) * math::epsilon<T>() * big * big);
+  rga::expects<precondition::motor_from_matrix_needs_positive_determinant>(!(det <= tol));
+  if (det <= tol || s == T(0)) return motor<T>(math::quiet_nan<T>(), math::quiet_nan<T>(), math::quiet_nan<T>(), math::quiet_nan<T>());  // refused (release builds)
   const T c = (r00 + r11) / T(2), sn = (r10 - r01) / T(2);
   T w, z;
   if (c >= T(0)) {
@@ -303,7 +343,15 @@ constexpr flector<T> flector_from_matrix(const matrix3<T>& m) {
   const T s = m[2][2];
   rga::expects<precondition::matrix_needs_nonzero_corner>(!(s == T(0)));
   const T r00 = m[0][0] / s, r01 = m[0][1] / s, r10 = m[1][0] / s, r11 = m[1][1] / s;
-  rga::expects<precondition::flector_from_matrix_needs_negative_determinant>(r00 * r11 - r01 * r10 < T(0));
+  // |det| beyond rounding: a singular 2×2 part has a computed det up to about 2 ε max|r|², so
+  // below 8 ε max|r|² is refused (scale-invariant; a rotation has |det| / max|r|² ≥ 1). NaN goes on.
+  const T det = -(r00 * r11 - r01 * r10);
+  T big = math::abs(r00) > math::abs(r01) ? math::abs(r00) : math::abs(r01);
+  big = math::abs(r10) > big ? math::abs(r10) : big;
+  big = math::abs(r11) > big ? math::abs(r11) : big;
+  const T tol = T(T(8) * math::epsilon<T>() * big * big);
+  rga::expects<precondition::flector_from_matrix_needs_negative_determinant>(!(det <= tol));
+  if (det <= tol || s == T(0)) return flector<T>(math::quiet_nan<T>(), math::quiet_nan<T>(), math::quiet_nan<T>(), math::quiet_nan<T>());  // refused (release builds)
   // R = [−cos 2θ, −sin 2θ; −sin 2θ, cos 2θ] for the normal (cos θ, sin θ).
   const T a = (r00 - r11) / T(2), b = (r01 + r10) / T(2);
   T x, y;
