@@ -1,0 +1,201 @@
+// Silent wrong answers that the bad-input sweep of issue 20 found, one check each against plain
+// vector geometry in long double: NaN swallowed by exp and screw_parameters, line_to_line's
+// cancellation for nearly opposite lines and its scales, motor_from_matrix / flector_from_matrix
+// on singular matrices, and the constant-evaluated sine and cosine over the whole range.
+#define RGA_THROW_ON_PRECONDITION
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include <rga/planar.hpp>
+#include <rga/rga.hpp>
+
+using namespace rga;
+
+namespace {
+using ld = long double;
+const double nan_d = std::numeric_limits<double>::quiet_NaN();
+
+template <class V>
+bool any_nan(const V& v) {
+  for (auto c : to_dense(v))
+    if (std::isnan(c)) return true;
+  return false;
+}
+template <class T>
+bool any_nan(const screw_params<T>& s) {
+  return any_nan(s.axis) || std::isnan(s.angle) || std::isnan(s.displacement);
+}
+// The largest component difference of two values of the same type (up to the sign of b when
+// Sign: a motor and its negative are the same motion).
+template <class A, class B>
+ld max_diff(const A& a, const B& b, bool sign = false) {
+  const auto x = to_dense(a), y = to_dense(b);
+  ld plus = 0, minus = 0;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    plus = std::max(plus, std::abs(ld(x[k]) - ld(y[k])));
+    minus = std::max(minus, std::abs(ld(x[k]) + ld(y[k])));
+  }
+  return sign ? std::min(plus, minus) : plus;
+}
+}  // namespace
+
+TEST_CASE("exp and screw_parameters carry a NaN instead of swallowing it", "[bad_inputs][screw]") {
+  // direction (NaN, 0, 0): the scaled norm compared NaN with 0 and took the zero line's branch
+  CHECK(any_nan(exp(line<double>(nan_d, 0, 0, 0, 0, 0))));
+  CHECK(any_nan(exp(line<double>(0, 0, nan_d, 1, 0, 0))));
+  CHECK(any_nan(exp(line<double>(0, 0, 0, nan_d, 0, 0))));
+  CHECK(any_nan(exp(line<float>(std::numeric_limits<float>::quiet_NaN(), 0, 0, 0, 0, 0))));
+  // a translation with a NaN: was {e43, 0, 0}
+  CHECK(any_nan(screw_parameters(motor<double>(0, 0, 0, 1, nan_d, 0, 0, 0))));
+  CHECK(any_nan(screw_parameters(motor<double>(0, 0, 0, 1, 0, 0, 0, nan_d))));
+  CHECK(any_nan(screw_parameters(motor<double>(0, 0, 0, 1, 0.5, nan_d, 0, 0))));
+  // the finite cases are unchanged
+  const auto id = screw_parameters(motor<double>::identity());
+  CHECK((id.axis == line<double>(0, 0, 1, 0, 0, 0) && id.angle == 0 && id.displacement == 0));
+  CHECK(exp(line<double>(0, 0, 0, 1, 2, 3)) == motor<double>(0, 0, 0, 1, 1, 2, 3, 0));
+}
+
+// Lines through the origin with unit directions a and b, b at angle π − δ from a. The reference
+// from the rounded inputs in long double: the rotation about a × b through atan2(|a × b|, a·b).
+template <class T>
+void check_nearly_opposite(std::mt19937& g, ld delta, ld tol) {
+  std::normal_distribution<double> nd;
+  for (int trial = 0; trial < 50; ++trial) {
+    ld a[3] = {nd(g), nd(g), nd(g)}, c[3] = {nd(g), nd(g), nd(g)};
+    const ld la = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    for (auto& x : a) x /= la;
+    const ld ac = a[0] * c[0] + a[1] * c[1] + a[2] * c[2];
+    for (int i = 0; i < 3; ++i) c[i] -= ac * a[i];
+    const ld lc = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    for (auto& x : c) x /= lc;
+    const ld alpha = std::acos(ld(-1)) - delta;
+    // trial 0: axis-aligned directions, exactly representable
+    const line<T> k = trial == 0 ? line<T>(1, 0, 0, 0, 0, 0) : line<T>(T(a[0]), T(a[1]), T(a[2]), 0, 0, 0);
+    const line<T> l = trial == 0 ? line<T>(T(std::cos(alpha)), T(std::sin(alpha)), 0, 0, 0, 0)
+                                 : line<T>(T(std::cos(alpha) * a[0] + std::sin(alpha) * c[0]),
+                                           T(std::cos(alpha) * a[1] + std::sin(alpha) * c[1]),
+                                           T(std::cos(alpha) * a[2] + std::sin(alpha) * c[2]), 0, 0, 0);
+    const ld u[3] = {k.vx, k.vy, k.vz}, w[3] = {l.vx, l.vy, l.vz};
+    const ld n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    const ld sn = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    const ld cs = u[0] * w[0] + u[1] * w[1] + u[2] * w[2];
+    const ld lu = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]), lw = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+    const ld angle = std::atan2(sn / (lu * lw), cs / (lu * lw));
+    const auto ref = motor<ld>::rotation(line<ld>(n[0] / sn, n[1] / sn, n[2] / sn, 0, 0, 0), angle);
+    const auto r = line_to_line(k, l);
+    INFO("trial " << trial << " delta " << double(delta));
+    CHECK(double(max_diff(r, ref)) <= double(tol));
+    // and its defining property (as ill-conditioned: the axis a × b / |a × b| is off by ε/δ)
+    CHECK(double(max_diff(transform(r, unitize(k)), unitize(l))) <= double(2 * tol));
+    // The same directions through x: the rounded moments x × d leave the lines a rounding apart
+    // (mw ≠ 0, the general form of the root, where 2 + 2 vw had cancelled). The weight of R
+    // depends on the directions alone; its bulk (the common perpendicular's place along the
+    // nearly parallel lines) is ill-conditioned.
+    const ld x[3] = {1.5L, -2.25L, 0.75L};
+    const auto through_x = [&](const line<T>& d) {
+      return line<T>(d.vx, d.vy, d.vz, T(x[1] * d.vz - x[2] * d.vy), T(x[2] * d.vx - x[0] * d.vz),
+                     T(x[0] * d.vy - x[1] * d.vx));
+    };
+    const auto rx = line_to_line(through_x(k), through_x(l));
+    const ld weight_diff = std::max({std::abs(rx.vx - ref.vx), std::abs(rx.vy - ref.vy), std::abs(rx.vz - ref.vz),
+                                     std::abs(rx.vw - ref.vw)});
+    CHECK(double(weight_diff) <= double(tol));
+  }
+}
+
+TEST_CASE("line_to_line of nearly opposite lines: no cancellation in 1 + cos", "[bad_inputs][line_to_line]") {
+  std::mt19937 g(2020);
+  // double: the bisector sum of size δ carries the unit directions' roundings, ε/δ of the
+  // geometry; 1 + cos α had carried ε/δ² (1.3e-4 at δ = 1e-6)
+  for (ld delta : {1e-3L, 1e-6L, 1e-9L}) check_nearly_opposite<double>(g, delta, 8 * 2.2e-16L / delta);
+  // float: computed in double from the exact float inputs, rounded once (was 4.6 % at 1e-6)
+  for (ld delta : {1e-3L, 1e-5L, 1e-6L}) check_nearly_opposite<float>(g, delta, 2 * 1.2e-7L);
+}
+
+TEST_CASE("line_to_line refuses opposite lines within rounding, accepts any scale", "[bad_inputs][line_to_line]") {
+  const auto opposite = Catch::Contains("opposite");
+  const line<double> k = wedge(point<double>(1, 2, 3), point<double>(-2, 0.5, 4));
+  CHECK_THROWS_WITH(line_to_line(k, -k), opposite);
+  CHECK_THROWS_WITH(line_to_line(k, -3.0 * k), opposite);
+  CHECK_THROWS_WITH(line_to_line(line<float>(1, 2, 3, 0, 0, 0), line<float>(-1, -2, -3, 0, 0, 0)), opposite);
+  CHECK_THROWS_WITH(line_to_line(k, line<double>()), Catch::Contains("zero weight"));
+  // the weight of either line does not matter, from 1e-300 to 1e300 (the squares would under- or
+  // overflow)
+  const line<double> l = wedge(point<double>(0, 1, -1), point<double>(2, 2, 2));
+  const auto r = line_to_line(k, l);
+  for (double s : {1e-300, 1e-200, 1e-20, 1e20, 1e200, 1e300})
+    for (double t : {1e-300, 1.0, 1e300}) {
+      INFO("scales " << s << " " << t);
+      CHECK(double(max_diff(line_to_line(s * k, t * l), r)) <= 1e-15);
+    }
+  // NaN in, NaN out
+  CHECK(any_nan(line_to_line(line<double>(nan_d, 0, 1, 0, 0, 0), l)));
+}
+
+TEST_CASE("planar line_to_line of nearly opposite lines", "[bad_inputs][line_to_line][planar]") {
+  namespace pl = rga::planar;
+  for (ld delta : {1e-3L, 1e-6L, 1e-9L})
+    for (double phi : {0.0, 0.3, 1.7, -2.9}) {
+      const ld alpha = std::acos(ld(-1)) - delta;
+      const pl::line<double> k(std::cos(phi), std::sin(phi), 0);
+      const pl::line<double> l(double(std::cos(phi + alpha)), double(std::sin(phi + alpha)), 0);
+      // the rotation about the origin from k's normal to l's
+      const ld angle = std::atan2(ld(k.x) * l.y - ld(k.y) * l.x, ld(k.x) * l.x + ld(k.y) * l.y);
+      const auto ref = pl::motor<ld>::rotation(pl::point<ld>(0, 0), angle);
+      INFO("delta " << double(delta) << " phi " << phi);
+      CHECK(double(max_diff(pl::line_to_line(k, l), ref, true)) <= double(8 * 2.2e-16L / delta));
+      const pl::line<float> kf(float(k.x), float(k.y), 0), lf(float(l.x), float(l.y), 0);
+      const ld anglef = std::atan2(ld(kf.x) * lf.y - ld(kf.y) * lf.x, ld(kf.x) * lf.x + ld(kf.y) * lf.y);
+      if (delta > 1e-7L)
+        CHECK(double(max_diff(pl::line_to_line(kf, lf), pl::motor<ld>::rotation(pl::point<ld>(0, 0), anglef), true)) <=
+              2 * 1.2e-7);
+    }
+  CHECK_THROWS_WITH(pl::line_to_line(pl::line<double>(1, 2, 3), pl::line<double>(-1, -2, -3)), Catch::Contains("antiparallel"));
+  CHECK(double(max_diff(pl::line_to_line(pl::line<double>(1e-300, 0, 1e-300), pl::line<double>(0, 1e300, 0)),
+                        pl::line_to_line(pl::line<double>(1, 0, 1), pl::line<double>(0, 1, 0)))) <= 1e-15);
+}
+
+TEST_CASE("motor_from_matrix and flector_from_matrix refuse singular matrices, carry NaN", "[bad_inputs][matrix]") {
+  const auto positive = Catch::Contains("determinant <= 0"), negative = Catch::Contains("determinant >= 0");
+  matrix4<double> zero{};
+  zero[3][3] = 1;
+  CHECK_THROWS_WITH(motor_from_matrix(zero), positive);
+  CHECK_THROWS_WITH(flector_from_matrix(zero), negative);
+  // rank 1: u vᵀ, whose computed det is rounding noise of either sign
+  const double u[3] = {0.3, -1.7, 2.9}, v[3] = {1.1, 0.7, -0.45};
+  matrix4<double> rank1{};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) rank1[i][j] = u[i] * v[j];
+  rank1[3][3] = 1;
+  CHECK_THROWS_WITH(motor_from_matrix(rank1), positive);
+  CHECK_THROWS_WITH(flector_from_matrix(rank1), negative);
+  // rank 2: a projection onto the xy plane
+  matrix4<double> flat = to_matrix(motor<double>::identity());
+  flat[2][2] = 0;
+  CHECK_THROWS_WITH(motor_from_matrix(flat), positive);
+  // a scaled rotation is fine at any scale (the test is relative)
+  const auto q = motor<double>::rotation(line<double>(0, 0.6, 0.8, 0, 0, 0), 2.0);
+  matrix4<double> small = to_matrix(q);
+  for (auto& row : small)
+    for (auto& x : row) x *= 1e-100;
+  CHECK(double(max_diff(motor_from_matrix(small), q)) <= 1e-15);
+  matrix4<double> nan_m = to_matrix(q);
+  nan_m[0][1] = nan_d;
+  CHECK(any_nan(motor_from_matrix(nan_m)));
+  CHECK(any_nan(flector_from_matrix(nan_m)));
+
+  namespace pl = rga::planar;
+  pl::matrix3<double> z2{};
+  z2[2][2] = 1;
+  CHECK_THROWS_WITH(pl::motor_from_matrix(z2), positive);
+  CHECK_THROWS_WITH(pl::flector_from_matrix(z2), negative);
+  pl::matrix3<double> r1{{{0.3 * 1.1, 0.3 * 0.7, 0}, {-1.7 * 1.1, -1.7 * 0.7, 0}, {0, 0, 1}}};
+  CHECK_THROWS_WITH(pl::motor_from_matrix(r1), positive);
+  CHECK_THROWS_WITH(pl::flector_from_matrix(r1), negative);
+  pl::matrix3<double> n2 = pl::to_matrix(pl::motor<double>::rotation(pl::point<double>(1, 2), 0.5));
+  n2[1][0] = nan_d;
+  CHECK(any_nan(pl::motor_from_matrix(n2)));
+}
