@@ -5,7 +5,10 @@
 #define RGA_THROW_ON_PRECONDITION
 #include <catch2/catch.hpp>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <limits>
 #include <random>
 
@@ -198,4 +201,87 @@ TEST_CASE("motor_from_matrix and flector_from_matrix refuse singular matrices, c
   pl::matrix3<double> n2 = pl::to_matrix(pl::motor<double>::rotation(pl::point<double>(1, 2), 0.5));
   n2[1][0] = nan_d;
   CHECK(any_nan(pl::motor_from_matrix(n2)));
+}
+
+// ---- constant-evaluated sine and cosine ------------------------------------------------------
+
+namespace {
+// Finite T with exponents spread over the whole range: random bit patterns, non-finite ones
+// skipped; plus hard cases (near multiples of π/2, the largest value).
+template <class T, std::size_t N>
+struct trig_table {
+  T x[N]{}, s[N]{}, c[N]{};
+};
+template <class T, std::size_t N>
+consteval trig_table<T, N> make_trig_table() {
+  using U = std::conditional_t<sizeof(T) == 8, std::uint64_t, std::uint32_t>;
+  trig_table<T, N> t;
+  std::uint64_t state = 0x9e3779b97f4a7c15u;
+  // 6381956970095103 2^797: the double nearest a multiple of π/2 (2^−61 from it)
+  const T special[] = {sizeof(T) == 8 ? T(6381956970095103.0 * 0x1p797) : T(1.5707964f), std::numeric_limits<T>::max(), T(1e15), T(1e17), T(1e20),
+                       T(1e6), T(355), T(1.5707963267948966), T(3.141592653589793), T(-7.0), T(0.78), T(1e-30)};
+  std::size_t i = 0;
+  for (const T& x : special) t.x[i++] = x;
+  while (i < N) {
+    state = state * 6364136223846793005u + 1442695040888963407u;
+    const T x = std::bit_cast<T>(U(state >> (64 - 8 * sizeof(U))));
+    if (!(x - x == T(0))) continue;  // Inf, NaN (x - x is NaN)
+    t.x[i++] = x;
+  }
+  for (std::size_t k = 0; k < N; ++k) t.s[k] = rga::math::sin(t.x[k]), t.c[k] = rga::math::cos(t.x[k]);
+  return t;
+}
+// The distance in representable values (ulps) between a and b.
+template <class T>
+long long ulps(T a, T b) {
+  using S = std::conditional_t<sizeof(T) == 8, std::int64_t, std::int32_t>;
+  const auto ordered = [](T v) {
+    const S i = std::bit_cast<S>(v);
+    return i < 0 ? (long long)(std::numeric_limits<S>::min()) - i : (long long)i;
+  };
+  return std::llabs(ordered(a) - ordered(b));
+}
+constexpr auto doubles = make_trig_table<double, 600>();
+constexpr auto floats = make_trig_table<float, 300>();
+}  // namespace
+
+TEST_CASE("constant-evaluated sin and cos agree with std::sin and std::cos over the whole range", "[bad_inputs][math]") {
+  static_assert(std::numeric_limits<long double>::digits >= 64, "the comparison assumes x87 long double");
+  // The double nearest a multiple of π/2: its cosine to 25 digits (mpmath, 3000 bits), where
+  // glibc 2.36's std::cos is 8 ulps off (−4.68716592425461995e−19); the reduction here is exact.
+  CHECK(ulps(doubles.c[0], -4.687165924254627611122583e-19) == 0);
+  CHECK(doubles.s[0] == 1.0);
+  long long worst = 0;
+  for (std::size_t k = 1; k < 600; ++k) {
+    INFO("x = " << doubles.x[k]);
+    worst = std::max({worst, ulps(doubles.s[k], std::sin(doubles.x[k])), ulps(doubles.c[k], std::cos(doubles.x[k]))});
+    CHECK(ulps(doubles.s[k], std::sin(doubles.x[k])) <= 1);
+    CHECK(ulps(doubles.c[k], std::cos(doubles.x[k])) <= 1);
+  }
+  for (std::size_t k = 0; k < 300; ++k) {
+    INFO("x = " << floats.x[k]);
+    CHECK(ulps(floats.s[k], std::sin(floats.x[k])) <= 1);
+    CHECK(ulps(floats.c[k], std::cos(floats.x[k])) <= 1);
+  }
+  WARN("worst double: " << worst << " ulp");
+}
+
+TEST_CASE("constant-evaluated rotations and exp by huge angles equal their run-time values", "[bad_inputs][math]") {
+  const line<double> z(0, 0, 1, 0, 0, 0);
+  // was vz −0.86538 against −0.86983 at 1e15, the identity from 1e17 to 1e20
+  constexpr motor<double> r15 = motor<double>::rotation(line<double>(0, 0, 1, 0, 0, 0), 1e15);
+  constexpr motor<double> r19 = motor<double>::rotation(line<double>(0, 0, 1, 0, 0, 0), 1e19);
+  constexpr motor<double> r300 = motor<double>::rotation(line<double>(0, 0, 1, 0, 0, 0), 1e300);
+  volatile double a15 = 1e15, a19 = 1e19, a300 = 1e300;
+  CHECK(double(max_diff(r15, motor<double>::rotation(z, a15))) <= 4e-16);
+  CHECK(double(max_diff(r19, motor<double>::rotation(z, a19))) <= 4e-16);
+  CHECK(double(max_diff(r300, motor<double>::rotation(z, a300))) <= 4e-16);
+  // float by 1e6 rad: was 0.2027 against 0.1778
+  constexpr motor<float> f6 = motor<float>::rotation(line<float>(0, 0, 1, 0, 0, 0), 1e6f);
+  volatile float a6 = 1e6f;
+  CHECK(double(max_diff(f6, motor<float>::rotation(line<float>(0, 0, 1, 0, 0, 0), a6))) <= 1.2e-7);
+  // exp of a line of weight 1e18: was components near 1e51
+  constexpr motor<double> e18 = exp(line<double>(0.6e18, 0, 0.8e18, 1, 2, 3));
+  volatile double w = 1e18;
+  CHECK(double(max_diff(e18, exp(line<double>(0.6 * w, 0, 0.8 * w, 1, 2, 3)))) <= 1e-15);
 }
