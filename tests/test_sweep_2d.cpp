@@ -73,7 +73,7 @@ expectations scaled() { return expectations().set({C::denormal, C::tiny, C::huge
 expectations weighted(const char* reason) { return scaled().set({C::pzero, C::nzero, C::at_infinity}, refuses(reason)); }
 expectations unit_operator() {
   return expectations().set({C::pzero, C::nzero, C::at_infinity, C::denormal, C::tiny, C::huge, C::pinf, C::ninf},
-                            {sweep::pending});
+                            {sweep::unit_only});
 }
 
 }  // namespace

@@ -93,7 +93,7 @@ expectations weighted(const char* reason) {
 // The operator of transform: unit by precondition (another change checks it).
 expectations unit_operator() {
   return expectations().set({C::pzero, C::nzero, C::at_infinity, C::denormal, C::tiny, C::huge, C::pinf, C::ninf},
-                            {sweep::pending});
+                            {sweep::unit_only});
 }
 
 const char* const zero_weight = "zero weight";

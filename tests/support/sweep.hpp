@@ -9,6 +9,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -45,9 +46,9 @@ inline const char* cls_name(int c) {
 //   finite: no refusal, every component finite;  invariant: equal to the ordinary input's result
 //   (homogeneous scale);  refused: precondition_error whose message contains `reason`
 //   any: anything but a crash, a hang or a sanitizer report;  pending: the same, for extreme
-//   scales that issue 20 item 2 (norms by scaled sums, another change) is to make right, and for
-//   operators of a transform that another change refuses unless unit
-enum kind : int { value, nan_out, nonfinite, finite, invariant, refused, any, pending };
+//   scales that issue 20 item 2 (norms by scaled sums, another change) is to make right;
+//   unit_only: the same, for a transform's operator, which must be unit (another change checks it)
+enum kind : int { value, nan_out, nonfinite, finite, invariant, refused, any, pending, unit_only };
 struct expect {
   kind k = value;
   const char* reason = nullptr;
@@ -179,7 +180,8 @@ void check(const char* row, int arg, int c, const expect& e, const outcome& o, c
       CHECK_THAT(o.message, Catch::Contains(e.reason));
       break;
     case any:
-    case pending: break;
+    case pending:
+    case unit_only: break;
   }
 }
 
@@ -256,14 +258,16 @@ struct table {
   struct doc_row {
     std::string name;
     std::vector<expectations> by_arg;
+    bool pairs;  // same / opposite apply: two arguments of one type, or a matrix
   };
   std::vector<doc_row> docs;
 
   // Runs the row now: every argument × every class, float and double.
   template <class F, class... A>
   void row(const char* name, std::vector<expectations> by_arg, const F& f, const A&... a) {
-    docs.push_back({name, by_arg});
     constexpr std::size_t n = sizeof...(A);
+    const std::array<std::size_t, n> lengths{a.first.size()...};
+    docs.push_back({name, by_arg, (n == 2 && lengths[0] == lengths[n - 1]) || (a.degenerate || ...)});
     const auto seq = std::make_index_sequence<n>{};
     const bool degenerate_any = (a.degenerate || ...);
     const std::array<std::size_t, n> sizes{a.simple.size()...};
@@ -297,18 +301,20 @@ struct table {
       }
   }
 
-  // The documentation table (docs/reference.md, "What bad inputs get").
+  // The documentation table (docs/reference.md, "What bad inputs get"): rows with the same
+  // cells are merged.
   std::string markdown() const {
     const auto word = [](const expect& e) -> std::string {
       switch (e.k) {
         case value: return "value";
         case nan_out: return "NaN";
-        case nonfinite: return "NaN/Inf";
+        case nonfinite: return "NaN or Inf";
         case finite: return "finite";
-        case invariant: return "= 1×";
-        case refused: return std::string("refused (") + e.reason + ")";
-        case any: return "·";
-        case pending: return "item 2";
+        case invariant: return "as at scale 1";
+        case refused: return std::string("refused: ") + e.reason;
+        case any: return "no crash";
+        case pending: return "no crash (item 2)";
+        case unit_only: return "no crash (X must be unit)";
       }
       return "?";
     };
@@ -321,15 +327,23 @@ struct table {
       }
       return r;
     };
-    std::string out = "| function | NaN | ±Inf | ±0 | denormal | 1e±300 | at infinity | same | opposite |\n|---|---|---|---|---|---|---|---|---|\n";
+    std::vector<std::pair<std::string, std::string>> groups;  // cells, names
     for (const auto& d : docs)
       for (std::size_t k = 0; k < d.by_arg.size(); ++k) {
         const auto& x = d.by_arg[k];
-        out += "| `" + d.name + "`" + (d.by_arg.size() > 1 ? " arg " + std::to_string(k + 1) : std::string()) + " | " +
-               cell(x, {nan, nan_one}) + " | " + cell(x, {pinf, ninf}) + " | " + cell(x, {pzero, nzero}) + " | " +
-               cell(x, {denormal}) + " | " + cell(x, {tiny, huge}) + " | " + cell(x, {at_infinity}) + " | " +
-               cell(x, {same}) + " | " + cell(x, {opposite}) + " |\n";
+        const std::string cells = cell(x, {nan, nan_one}) + " | " + cell(x, {pinf, ninf}) + " | " +
+                                  cell(x, {pzero, nzero}) + " | " + cell(x, {denormal}) + " | " +
+                                  cell(x, {tiny, huge}) + " | " + cell(x, {at_infinity}) + " | " +
+                                  (d.pairs ? cell(x, {same}) + " | " + cell(x, {opposite})
+                                       : std::string("— | —"));
+        const std::string name = "`" + d.name + "`" + (d.by_arg.size() > 1 ? " (arg " + std::to_string(k + 1) + ")" : "");
+        auto it = std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.first == cells; });
+        if (it == groups.end()) groups.push_back({cells, name});
+        else it->second += ", " + name;
       }
+    std::string out =
+        "| functions | NaN | ±Inf | ±0 | denormal | 1e±300 | at infinity | same | opposite |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& g : groups) out += "| " + g.second + " | " + g.first + " |\n";
     return out;
   }
 };

@@ -601,7 +601,8 @@ void transform_items(const X& x, std::span<const U> in, std::span<U> out) {
 }
 }  // namespace detail::batch
 
-// Items in an array (array of structures).
+// Items in an array (array of structures). Preconditions: in.size() == out.size() (release:
+// clamped to the shorter), out overlaps in only exactly in place (release: out is set to NaN).
 template <value X>
   requires rigid_operator<X>
 void transform(const X& x, std::span<const point<scalar_of<X>>> in, std::span<point<scalar_of<X>>> out) {
@@ -641,7 +642,9 @@ void transform_columns(const X& x, const Columns<const scalar_of<X>>& in, const 
 }
 }  // namespace detail::batch
 
-// Items in separate coordinate arrays (structure of arrays).
+// Items in separate coordinate arrays (structure of arrays). Preconditions: every column has one
+// size (release: the shortest), and an output column overlaps no other output column and no input
+// column other than exactly (release: the outputs are set to NaN).
 template <value X>
   requires rigid_operator<X>
 void transform(const X& x, point_columns<const scalar_of<X>> in, point_columns<scalar_of<X>> out) {

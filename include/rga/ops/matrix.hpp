@@ -197,15 +197,16 @@ constexpr matrix4<T> to_inverse_matrix(const flector<T>& f) {
   return detail::matrix::motor_matrix<false, true>(f.gx, f.gy, f.gz, T(-f.pw), T(-f.px), T(-f.py), T(-f.pz), f.gw);
 }
 
-// The unit motor of a rotation-and-translation matrix [R t; 0 0 0 s] (s ≠ 0, det R > 0), robust
-// for every rotation, half turns and rounding noise included; vw ≥ 0.
+// The unit motor of a rotation-and-translation matrix [R t; 0 0 0 s], robust for every rotation,
+// half turns and rounding noise included; vw ≥ 0. Preconditions: s ≠ 0, det(R/s) > 16 ε max|R/s|³
+// (a singular R within rounding is refused; NaN in, NaN out; release builds: NaN).
 template <class T>
 constexpr motor<T> motor_from_matrix(const matrix4<T>& m) {
   const auto q =
       detail::matrix::from_matrix<false, precondition::motor_from_matrix_needs_positive_determinant>(m);
   return motor<T>(q.vx, q.vy, q.vz, q.vw, q.mx, q.my, q.mz, q.mw);
 }
-// The unit flector of an improper rigid matrix (det R < 0): F = Q_F ⟇ e4 with Q_F the motor of
+// The unit flector of an improper rigid matrix (preconditions: s ≠ 0, det(R/s) < −16 ε max|R/s|³): F = Q_F ⟇ e4 with Q_F the motor of
 // the matrix with its first three columns negated; pw ≥ 0.
 template <class T>
 constexpr flector<T> flector_from_matrix(const matrix4<T>& m) {

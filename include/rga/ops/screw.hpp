@@ -334,6 +334,7 @@ constexpr motor<T> line_to_line(const line<T>& k, const line<T>& l) {
 }
 }  // namespace detail::screw
 
+// Preconditions (above): non-zero weights, directions not opposite within 4 ε (release: NaN).
 template <class T>
 constexpr motor<T> line_to_line(const line<T>& k, const line<T>& l) {
   if constexpr (std::is_same_v<T, float>) {

@@ -302,8 +302,8 @@ constexpr matrix3<T> to_inverse_matrix(const flector<T>& f) {
   return to_matrix(flector<T>(f.x, f.y, f.z, T(-f.w)));
 }
 
-// The unit motor of a matrix [R t; 0 0 s] with s ≠ 0 and det R > 0 (R / s a rotation, up to
-// rounding): w ≥ 0. The half angle comes from (1 + cos φ, −sin φ) or (sin φ, cos φ − 1), whichever
+// The unit motor of a matrix [R t; 0 0 s] with s ≠ 0 and det(R/s) > 8 ε max|R/s|² (R / s a
+// rotation, up to rounding; preconditions, NaN in release builds): w ≥ 0. The half angle comes from (1 + cos φ, −sin φ) or (sin φ, cos φ − 1), whichever
 // is the longer, so half turns and rounding noise are fine.
 template <class T>
 constexpr motor<T> motor_from_matrix(const matrix3<T>& m) {
@@ -336,7 +336,7 @@ constexpr motor<T> motor_from_matrix(const matrix3<T>& m) {
   return motor<T>(T((z * t0 + w * t1) / T(2)), T((z * t1 - w * t0) / T(2)), z, w);
 }
 
-// The unit flector of a matrix [R t; 0 0 s] with s ≠ 0 and det R < 0 (a reflection, or a glide
+// The unit flector of a matrix [R t; 0 0 s] with s ≠ 0 and det(R/s) < −8 ε max|R/s|² (preconditions) (a reflection, or a glide
 // reflection): x ≥ 0, or y > 0 when x = 0.
 template <class T>
 constexpr flector<T> flector_from_matrix(const matrix3<T>& m) {
