@@ -35,7 +35,8 @@ bool any_nan(const screw_params<T>& s) {
 // Sign: a motor and its negative are the same motion).
 template <class A, class B>
 ld max_diff(const A& a, const B& b, bool sign = false) {
-  const auto x = to_dense(a), y = to_dense(b);
+  const auto x = to_dense(a);
+  const auto y = to_dense(b);
   ld plus = 0, minus = 0;
   for (std::size_t k = 0; k < x.size(); ++k) {
     plus = std::max(plus, std::abs(ld(x[k]) - ld(y[k])));
@@ -224,9 +225,10 @@ consteval trig_table<T, N> make_trig_table() {
   for (const T& x : special) t.x[i++] = x;
   while (i < N) {
     state = state * 6364136223846793005u + 1442695040888963407u;
-    const T x = std::bit_cast<T>(U(state >> (64 - 8 * sizeof(U))));
-    if (!(x - x == T(0))) continue;  // Inf, NaN (x - x is NaN)
-    t.x[i++] = x;
+    const U bits = U(state >> (64 - 8 * sizeof(U)));
+    const U exponent = sizeof(U) == 8 ? U(0x7ff0000000000000u) : U(0x7f800000u);
+    if ((bits & exponent) == exponent) continue;  // Inf, NaN
+    t.x[i++] = std::bit_cast<T>(bits);
   }
   for (std::size_t k = 0; k < N; ++k) t.s[k] = rga::math::sin(t.x[k]), t.c[k] = rga::math::cos(t.x[k]);
   return t;
