@@ -206,8 +206,9 @@ constexpr motor<T> motor_from_matrix(const matrix4<T>& m) {
       detail::matrix::from_matrix<false, precondition::motor_from_matrix_needs_positive_determinant>(m);
   return motor<T>(q.vx, q.vy, q.vz, q.vw, q.mx, q.my, q.mz, q.mw);
 }
-// The unit flector of an improper rigid matrix (preconditions: s ≠ 0, det(R/s) < −16 ε max|R/s|³): F = Q_F ⟇ e4 with Q_F the motor of
-// the matrix with its first three columns negated; pw ≥ 0.
+// The unit flector of an improper rigid matrix (preconditions: s ≠ 0, det(R/s) < −16 ε
+// max|R/s|³): F = Q_F ⟇ e4 with Q_F the motor of the matrix with its first three columns
+// negated; pw ≥ 0.
 template <class T>
 constexpr flector<T> flector_from_matrix(const matrix4<T>& m) {
   const auto q =

@@ -325,12 +325,13 @@ constexpr motor<T> line_to_line(const line<T>& k, const line<T>& l) {
   const T sum = norm3(vec3<T>{h.vx, h.vy, h.vz});  // 2 cos(α/2)
   const bool opposite = sum <= T(T(4) * math::epsilon<T>());
   expects<precondition::line_to_line_needs_lines_not_opposite>(!opposite);
-  if (kh.zero || lh.zero || opposite) return motor<T>(nan_value<T>(), T(0), T(0), nan_value<T>(), T(0), T(0), T(0), T(0));
+  if (kh.zero || lh.zero || opposite)  // refused (release builds)
+    return motor<T>(nan_value<T>(), T(0), T(0), nan_value<T>(), T(0), T(0), T(0), T(0));
   const motor<T> p = geometric_antiproduct(h, antireverse(kh.value));  // 𝟙 + Q
   const T n = norm3(vec3<T>{norm3(vec3<T>{p.vx, p.vy, p.vz}), p.vw, T(0)});
   const T c = T(p.mw / n / n);
-  return motor<T>(T(p.vx / n), T(p.vy / n), T(p.vz / n), T(p.vw / n), T((p.mx - c * p.vx) / n), T((p.my - c * p.vy) / n),
-                  T((p.mz - c * p.vz) / n), T(p.mw / T(T(2) * n)));
+  return motor<T>(T(p.vx / n), T(p.vy / n), T(p.vz / n), T(p.vw / n), T((p.mx - c * p.vx) / n),
+                  T((p.my - c * p.vy) / n), T((p.mz - c * p.vz) / n), T(p.mw / T(T(2) * n)));
 }
 }  // namespace detail::screw
 

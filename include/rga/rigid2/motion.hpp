@@ -303,8 +303,9 @@ constexpr matrix3<T> to_inverse_matrix(const flector<T>& f) {
 }
 
 // The unit motor of a matrix [R t; 0 0 s] with s ≠ 0 and det(R/s) > 8 ε max|R/s|² (R / s a
-// rotation, up to rounding; preconditions, NaN in release builds): w ≥ 0. The half angle comes from (1 + cos φ, −sin φ) or (sin φ, cos φ − 1), whichever
-// is the longer, so half turns and rounding noise are fine.
+// rotation, up to rounding; preconditions, NaN in release builds): w ≥ 0. The half angle comes
+// from (1 + cos φ, −sin φ) or (sin φ, cos φ − 1), whichever is the longer, so half turns and
+// rounding noise are fine.
 template <class T>
 constexpr motor<T> motor_from_matrix(const matrix3<T>& m) {
   const T s = m[2][2];
@@ -318,7 +319,10 @@ constexpr motor<T> motor_from_matrix(const matrix3<T>& m) {
   big = math::abs(r11) > big ? math::abs(r11) : big;
   const T tol = T(T(8) * math::epsilon<T>() * big * big);
   rga::expects<precondition::motor_from_matrix_needs_positive_determinant>(!(det <= tol));
-  if (det <= tol || s == T(0)) return motor<T>(math::quiet_nan<T>(), math::quiet_nan<T>(), math::quiet_nan<T>(), math::quiet_nan<T>());  // refused (release builds)
+  if (det <= tol || s == T(0)) {  // refused (release builds)
+    const T nan = math::quiet_nan<T>();
+    return motor<T>(nan, nan, nan, nan);
+  }
   const T c = (r00 + r11) / T(2), sn = (r10 - r01) / T(2);
   T w, z;
   if (c >= T(0)) {
@@ -336,8 +340,8 @@ constexpr motor<T> motor_from_matrix(const matrix3<T>& m) {
   return motor<T>(T((z * t0 + w * t1) / T(2)), T((z * t1 - w * t0) / T(2)), z, w);
 }
 
-// The unit flector of a matrix [R t; 0 0 s] with s ≠ 0 and det(R/s) < −8 ε max|R/s|² (preconditions) (a reflection, or a glide
-// reflection): x ≥ 0, or y > 0 when x = 0.
+// The unit flector of a matrix [R t; 0 0 s] with s ≠ 0 and det(R/s) < −8 ε max|R/s|²
+// (preconditions; a reflection, or a glide reflection): x ≥ 0, or y > 0 when x = 0.
 template <class T>
 constexpr flector<T> flector_from_matrix(const matrix3<T>& m) {
   const T s = m[2][2];
@@ -351,7 +355,10 @@ constexpr flector<T> flector_from_matrix(const matrix3<T>& m) {
   big = math::abs(r11) > big ? math::abs(r11) : big;
   const T tol = T(T(8) * math::epsilon<T>() * big * big);
   rga::expects<precondition::flector_from_matrix_needs_negative_determinant>(!(det <= tol));
-  if (det <= tol || s == T(0)) return flector<T>(math::quiet_nan<T>(), math::quiet_nan<T>(), math::quiet_nan<T>(), math::quiet_nan<T>());  // refused (release builds)
+  if (det <= tol || s == T(0)) {  // refused (release builds)
+    const T nan = math::quiet_nan<T>();
+    return flector<T>(nan, nan, nan, nan);
+  }
   // R = [−cos 2θ, −sin 2θ; −sin 2θ, cos 2θ] for the normal (cos θ, sin θ).
   const T a = (r00 - r11) / T(2), b = (r01 + r10) / T(2);
   T x, y;
