@@ -140,7 +140,7 @@ TEST_CASE("euclidean takes expressions and any value of point shape") {
 TEST_CASE("euclidean in constant evaluation") {
   constexpr rga::point<double> p{2, -4, 6, -2};
   static_assert(rga::euclidean(p) == rga::point<double>{-1, 2, -3, 1});
-  static_assert(rga::euclidean(rga::point<int>{5, 0, 0, 1}) == rga::point<int>{5, 0, 0, 1});
+  // An integer point is refused (x/w would truncate): tests/fail/euclidean_integer.cpp.
   constexpr rga::planar::point<double> q{3, 6, -3};
   static_assert(rga::planar::euclidean(q) == rga::planar::point<double>{-1, -2, 1});
   // unitize keeps the sign of the weight (the talk's â).

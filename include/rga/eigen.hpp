@@ -36,7 +36,7 @@ using rotor = basic_multivector<rigid3, S,
 template <class S, int Options>
 struct adapt<Eigen::Matrix<S, 3, 1, Options, 3, 1>> {
   using vector = Eigen::Matrix<S, 3, 1, Options, 3, 1>;
-  static constexpr point<S> to_rga(const vector& v) { return point<S>(v.x(), v.y(), v.z(), S(1)); }
+  [[nodiscard]] static constexpr point<S> to_rga(const vector& v) { return point<S>(v.x(), v.y(), v.z(), S(1)); }
   // Precondition: p.w ≠ 0 (a direction has no Euclidean coordinates).
   static vector from_rga(const point<S>& p) {
     expects<precondition::adapted_point_needs_nonzero_weight>(!(p.w == S(0)));

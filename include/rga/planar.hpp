@@ -98,15 +98,15 @@ using rga::sandwich;
 
 // The exomorphism of a 3×3 matrix on (x, y, w) and the metric ones, for rigid2 (ops/matrix.hpp).
 template <class T>
-constexpr auto exomorphism(const matrix3<T>& m) {
+[[nodiscard]] constexpr auto exomorphism(const matrix3<T>& m) {
   return rga::exomorphism<rigid2>(m);
 }
 template <class T = int>
-constexpr auto metric_exomorphism() {
+[[nodiscard]] constexpr auto metric_exomorphism() {
   return rga::metric_exomorphism<rigid2, T>();
 }
 template <class T = int>
-constexpr auto antimetric_exomorphism() {
+[[nodiscard]] constexpr auto antimetric_exomorphism() {
   return rga::antimetric_exomorphism<rigid2, T>();
 }
 

@@ -28,7 +28,7 @@ struct blade_info {
   int sign = 1;                    // named blade = sign * canonical (ascending) blade
   std::array<char, max_name> name{};  // "1", "e41", ... (NUL-terminated)
 
-  constexpr std::string_view view() const {
+  [[nodiscard]] constexpr std::string_view view() const {
     std::size_t n = 0;
     while (n < max_name && name[n] != '\0') ++n;
     return {name.data(), n};
@@ -38,10 +38,10 @@ struct blade_info {
 // Thrown (and so a compile error) when a name list is not a valid basis.
 inline void invalid_basis_name() {}
 
-constexpr int grade_of(std::uint32_t mask) { return std::popcount(mask); }
+[[nodiscard]] constexpr int grade_of(std::uint32_t mask) { return std::popcount(mask); }
 
 // Parses "1" or "e<digits>" into a blade of an n-dimensional algebra.
-constexpr blade_info parse_blade(std::string_view s, std::size_t n) {
+[[nodiscard]] constexpr blade_info parse_blade(std::string_view s, std::size_t n) {
   blade_info b;
   if (s.size() >= max_name) invalid_basis_name();
   for (std::size_t i = 0; i < s.size(); ++i) b.name[i] = s[i];
@@ -68,7 +68,7 @@ struct basis_table {
 };
 
 template <std::size_t N>
-constexpr basis_table<N> make_basis(const std::array<std::string_view, (std::size_t{1} << N)>& names) {
+[[nodiscard]] constexpr basis_table<N> make_basis(const std::array<std::string_view, (std::size_t{1} << N)>& names) {
   basis_table<N> t;
   std::array<bool, basis_table<N>::size> seen{};
   for (std::size_t i = 0; i < names.size(); ++i) {
@@ -82,7 +82,7 @@ constexpr basis_table<N> make_basis(const std::array<std::string_view, (std::siz
 
 // Default order: by grade, then lexicographic in ascending vector indices ("e12" before "e13").
 template <std::size_t N>
-constexpr basis_table<N> default_basis() {
+[[nodiscard]] constexpr basis_table<N> default_basis() {
   basis_table<N> t;
   std::size_t k = 0;
   for (int g = 0; g <= static_cast<int>(N); ++g) {
@@ -151,7 +151,7 @@ inline constexpr shape_t full_shape = blade_count<A> == 64 ? ~shape_t{0} : (shap
 // vectors and looked up by mask (one comparison of names, not one per basis blade: named types
 // look up every member this way at compile time).
 template <algebra_descriptor A>
-constexpr int blade_index(std::string_view name) {
+[[nodiscard]] constexpr int blade_index(std::string_view name) {
   std::uint32_t mask = 0;
   if (name != "1") {
     if (name.size() < 2 || name[0] != 'e') return -1;
@@ -166,12 +166,12 @@ constexpr int blade_index(std::string_view name) {
 }
 
 template <algebra_descriptor A>
-constexpr std::string_view blade_name(std::size_t index) {
+[[nodiscard]] constexpr std::string_view blade_name(std::size_t index) {
   return A::basis.blades[index].view();
 }
 
 template <algebra_descriptor A>
-constexpr int grade(std::size_t index) {
+[[nodiscard]] constexpr int grade(std::size_t index) {
   return detail::grade_of(A::basis.blades[index].mask);
 }
 

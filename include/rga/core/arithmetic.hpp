@@ -11,7 +11,7 @@ namespace detail {
 // One coefficient of a sum or difference: InA / InB say which operands hold the blade (x, y point
 // to its coefficients there; a pointer of an operand that lacks the blade is not read).
 template <class T, bool Subtract, bool InA, bool InB, class X, class Y>
-constexpr T sum_blade(const X* x, const Y* y) {
+[[nodiscard]] constexpr T sum_blade(const X* x, const Y* y) {
   if constexpr (InA && InB) {
     if constexpr (Subtract)
       return T(*x - *y);
@@ -27,7 +27,7 @@ constexpr T sum_blade(const X* x, const Y* y) {
 }
 
 template <bool Subtract, value A, value B>
-constexpr auto add_values(const A& a, const B& b) {
+[[nodiscard]] constexpr auto add_values(const A& a, const B& b) {
   check_same_algebra<A, B>();
   using T = common_scalar_t<scalar_of<A>, scalar_of<B>>;
   constexpr shape_t SA = shape_of<A>, SB = shape_of<B>, S = SA | SB;
@@ -43,7 +43,7 @@ constexpr auto add_values(const A& a, const B& b) {
 
 // Applies f to each coefficient; the result keeps the shape.
 template <class T, value A, class F>
-constexpr auto map_coefficients(const A& a, F f) {
+[[nodiscard]] constexpr auto map_coefficients(const A& a, F f) {
   constexpr shape_t S = shape_of<A>;
   const auto p = slot_pointers(a);
   return [&]<std::size_t... K>(std::index_sequence<K...>) {
@@ -53,19 +53,19 @@ constexpr auto map_coefficients(const A& a, F f) {
 }  // namespace detail
 
 template <value A, value B>
-constexpr auto operator+(const A& a, const B& b) {
+[[nodiscard]] constexpr auto operator+(const A& a, const B& b) {
   return detail::add_values<false>(a, b);
 }
 template <value A, value B>
-constexpr auto operator-(const A& a, const B& b) {
+[[nodiscard]] constexpr auto operator-(const A& a, const B& b) {
   return detail::add_values<true>(a, b);
 }
 template <value A>
-constexpr auto operator-(const A& a) {
+[[nodiscard]] constexpr auto operator-(const A& a) {
   return detail::map_coefficients<scalar_of<A>>(a, [](const auto& c) { return -c; });
 }
 template <value A>
-constexpr auto operator+(const A& a) {
+[[nodiscard]] constexpr auto operator+(const A& a) {
   return detail::map_coefficients<scalar_of<A>>(a, [](const auto& c) { return c; });
 }
 
@@ -73,26 +73,26 @@ constexpr auto operator+(const A& a) {
 // this template again (endless recursion on clang for a class scalar in namespace rga).
 template <class S, value A>
   requires scalar<S>
-constexpr auto operator*(const S& s, const A& a) {
+[[nodiscard]] constexpr auto operator*(const S& s, const A& a) {
   using T = common_scalar_t<S, scalar_of<A>>;
   return detail::map_coefficients<T>(a, [&](const auto& c) { return T(s) * T(c); });
 }
 template <value A, class S>
   requires scalar<S>
-constexpr auto operator*(const A& a, const S& s) {
+[[nodiscard]] constexpr auto operator*(const A& a, const S& s) {
   using T = common_scalar_t<S, scalar_of<A>>;
   return detail::map_coefficients<T>(a, [&](const auto& c) { return T(c) * T(s); });
 }
 template <value A, class S>
   requires scalar<S>
-constexpr auto operator/(const A& a, const S& s) {
+[[nodiscard]] constexpr auto operator/(const A& a, const S& s) {
   using T = common_scalar_t<S, scalar_of<A>>;
   return detail::map_coefficients<T>(a, [&](const auto& c) { return T(c) / T(s); });
 }
 
 // Equal when every blade of either shape has the same coefficient (absent blades are zero).
 template <value A, value B>
-constexpr bool operator==(const A& a, const B& b) {
+[[nodiscard]] constexpr bool operator==(const A& a, const B& b) {
   check_same_algebra<A, B>();
   const auto da = to_dense(a);
   const auto db = to_dense(b);

@@ -11,12 +11,12 @@ namespace rga::math {
 
 namespace detail {
 template <class T>
-constexpr T cabs(const T& x) {
+[[nodiscard]] constexpr T cabs(const T& x) {
   return x < T(0) ? T(-x) : x;
 }
 
 template <class T>
-constexpr T ce_sqrt(const T& x) {
+[[nodiscard]] constexpr T ce_sqrt(const T& x) {
   if (!(T(0) < x)) return T(0);
   // Newton from a power-of-two guess: converges in a few dozen steps for any double.
   T g = T(1);
@@ -34,7 +34,7 @@ inline constexpr long double pi_ld = 3.141592653589793238462643383279502884L;
 
 // Reduces to [-pi, pi], then Taylor series to convergence.
 template <class T>
-constexpr T reduce_angle(T x) {
+[[nodiscard]] constexpr T reduce_angle(T x) {
   const T two_pi = T(2 * pi_ld);
   if (cabs(x) > T(pi_ld)) {
     const long long k = static_cast<long long>(x / two_pi);
@@ -46,7 +46,7 @@ constexpr T reduce_angle(T x) {
 }
 
 template <class T>
-constexpr T ce_sin(T x) {
+[[nodiscard]] constexpr T ce_sin(T x) {
   x = reduce_angle(x);
   T term = x, sum = x;
   for (int n = 1; n < 60; ++n) {
@@ -59,7 +59,7 @@ constexpr T ce_sin(T x) {
 }
 
 template <class T>
-constexpr T ce_cos(T x) {
+[[nodiscard]] constexpr T ce_cos(T x) {
   x = reduce_angle(x);
   T term = T(1), sum = T(1);
   for (int n = 1; n < 60; ++n) {
@@ -73,7 +73,7 @@ constexpr T ce_cos(T x) {
 
 // atan for |x| <= 1 by argument halving and the series; atan2 by quadrant.
 template <class T>
-constexpr T ce_atan_unit(T x) {
+[[nodiscard]] constexpr T ce_atan_unit(T x) {
   // atan(x) = 2 atan(x / (1 + sqrt(1 + x^2))): two halvings bring |x| below 0.25.
   // (explicit <T> and T(...) throughout: with expression-template scalars, e.g. mpfr_float,
   // x * x is an expression node, not a T)
@@ -91,7 +91,7 @@ constexpr T ce_atan_unit(T x) {
 }
 
 template <class T>
-constexpr T ce_atan2(const T& y, const T& x) {
+[[nodiscard]] constexpr T ce_atan2(const T& y, const T& x) {
   const T pi = T(pi_ld);
   if (x == T(0) && y == T(0)) return T(0);
   if (cabs(y) < cabs(x) || cabs(y) == cabs(x)) {
@@ -124,7 +124,7 @@ concept has_atan2 = requires(const T& x) { atan2(x, x); };
 }  // namespace adl
 
 template <class T>
-constexpr T sqrt(const T& x) {
+[[nodiscard]] constexpr T sqrt(const T& x) {
   if (std::is_constant_evaluated()) return detail::ce_sqrt(x);
   if constexpr (adl::has_sqrt<T>) {
     using std::sqrt;
@@ -134,7 +134,7 @@ constexpr T sqrt(const T& x) {
   }
 }
 template <class T>
-constexpr T sin(const T& x) {
+[[nodiscard]] constexpr T sin(const T& x) {
   if (std::is_constant_evaluated()) return detail::ce_sin(x);
   if constexpr (adl::has_sin<T>) {
     using std::sin;
@@ -144,7 +144,7 @@ constexpr T sin(const T& x) {
   }
 }
 template <class T>
-constexpr T cos(const T& x) {
+[[nodiscard]] constexpr T cos(const T& x) {
   if (std::is_constant_evaluated()) return detail::ce_cos(x);
   if constexpr (adl::has_cos<T>) {
     using std::cos;
@@ -154,7 +154,7 @@ constexpr T cos(const T& x) {
   }
 }
 template <class T>
-constexpr T atan2(const T& y, const T& x) {
+[[nodiscard]] constexpr T atan2(const T& y, const T& x) {
   if (std::is_constant_evaluated()) return detail::ce_atan2(y, x);
   if constexpr (adl::has_atan2<T>) {
     using std::atan2;
@@ -164,7 +164,7 @@ constexpr T atan2(const T& y, const T& x) {
   }
 }
 template <class T>
-constexpr T abs(const T& x) {
+[[nodiscard]] constexpr T abs(const T& x) {
   return detail::cabs(x);
 }
 

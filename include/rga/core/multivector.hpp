@@ -25,7 +25,7 @@ namespace detail {
 // Report<'e', '4', '1'> for the string a captureless lambda F returns at compile time: the
 // compilers spell a pack of chars in their diagnostics, so a report type can name blades.
 template <template <char...> class Report, class F>
-constexpr auto spell(F) {
+[[nodiscard]] constexpr auto spell(F) {
   constexpr std::string_view v = F{}();
   return [&]<std::size_t... I>(std::index_sequence<I...>) { return Report<v[I]...>{}; }(
       std::make_index_sequence<v.size()>{});
@@ -166,8 +166,8 @@ struct basic_multivector {
   constexpr basic_multivector(const E& e) : basic_multivector(eval_keep<~shape_t{0}>(e)) {}
 
   // Storage slot access (for a dense multivector the slot is the basis index).
-  constexpr T& operator[](std::size_t slot) { return coefficients[slot]; }
-  constexpr const T& operator[](std::size_t slot) const { return coefficients[slot]; }
+  [[nodiscard]] constexpr T& operator[](std::size_t slot) { return coefficients[slot]; }
+  [[nodiscard]] constexpr const T& operator[](std::size_t slot) const { return coefficients[slot]; }
 };
 
 template <algebra_descriptor Alg, class T, shape_t Shape>
@@ -176,11 +176,11 @@ struct value_traits<basic_multivector<Alg, T, Shape>> {
   using scalar_type = T;
   static constexpr shape_t shape = Shape;
   template <std::size_t Slot>
-  static constexpr const T& get(const basic_multivector<Alg, T, Shape>& x) {
+  [[nodiscard]] static constexpr const T& get(const basic_multivector<Alg, T, Shape>& x) {
     return x.coefficients[Slot];
   }
   template <std::size_t Slot>
-  static constexpr T& get(basic_multivector<Alg, T, Shape>& x) {
+  [[nodiscard]] static constexpr T& get(basic_multivector<Alg, T, Shape>& x) {
     return x.coefficients[Slot];
   }
 };
@@ -205,7 +205,7 @@ struct slot_pointer_array {
 // pointers are constants, a basic_multivector is contiguous); any other value goes through its
 // value_traits get<Slot>.
 template <class X>
-constexpr auto slot_pointers(X& x) {
+[[nodiscard]] constexpr auto slot_pointers(X& x) {
   using V = std::remove_cvref_t<X>;
   using P = std::conditional_t<std::is_const_v<X>, const scalar_of<V>, scalar_of<V>>;
   constexpr std::size_t n = shape_size(shape_of<V>);
@@ -237,7 +237,7 @@ inline constexpr blade_index_list<shape_size(S)> blades_of = [] {
 
 // Writable slot access on any value whose traits allow it.
 template <std::size_t Slot, value X>
-constexpr auto& set_slot(X& x) {
+[[nodiscard]] constexpr auto& set_slot(X& x) {
   return value_traits<X>::template get<Slot>(x);
 }
 
@@ -264,7 +264,7 @@ constexpr void assign_components(Target& target, const Source& src) {
 
 // Builds the result type of a computation from its coefficients in slot order.
 template <class Alg, class T, shape_t Shape>
-constexpr result_type_t<Alg, T, Shape> make_result(const std::array<T, shape_size(Shape)>& c) {
+[[nodiscard]] constexpr result_type_t<Alg, T, Shape> make_result(const std::array<T, shape_size(Shape)>& c) {
   using R = result_type_t<Alg, T, Shape>;
   if constexpr (std::is_same_v<R, basic_multivector<Alg, T, Shape>>) {
     return R(c);
@@ -281,7 +281,7 @@ constexpr result_type_t<Alg, T, Shape> make_result(const std::array<T, shape_siz
 
 // The shape of type X as its blade indices, in storage order.
 template <value X>
-constexpr auto blade_indices() {
+[[nodiscard]] constexpr auto blade_indices() {
   constexpr shape_t s = shape_of<X>;
   std::array<std::size_t, shape_size(s)> r{};
   for (std::size_t k = 0; k < r.size(); ++k) r[k] = detail::blades_of<s>.b[k];
@@ -290,7 +290,7 @@ constexpr auto blade_indices() {
 
 // All 2^n coefficients in basis order, zero where the shape has no blade.
 template <value X>
-constexpr auto to_dense(const X& x) {
+[[nodiscard]] constexpr auto to_dense(const X& x) {
   using A = algebra_of<X>;
   std::array<scalar_of<X>, blade_count<A>> r{};
   for (auto& c : r) c = scalar_of<X>(0);
@@ -304,7 +304,7 @@ constexpr auto to_dense(const X& x) {
 
 // The coefficient of a blade (by basis index), zero if the shape lacks it.
 template <std::size_t Blade, value X>
-constexpr scalar_of<X> coefficient(const X& x) {
+[[nodiscard]] constexpr scalar_of<X> coefficient(const X& x) {
   if constexpr (has_blade(shape_of<X>, Blade))
     return get_slot<slot_of(shape_of<X>, Blade)>(x);
   else

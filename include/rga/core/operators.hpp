@@ -8,24 +8,24 @@
 namespace rga {
 
 template <value A, value B>
-constexpr auto operator^(const A& a, const B& b) {
+[[nodiscard]] constexpr auto operator^(const A& a, const B& b) {
   return wedge(a, b);
 }
 template <value A, value B>
-constexpr auto operator&(const A& a, const B& b) {
+[[nodiscard]] constexpr auto operator&(const A& a, const B& b) {
   return antiwedge(a, b);
 }
 // Geometric antiproduct: Lengyel's code composes motors with *. The geometric product has no operator.
 template <value A, value B>
-constexpr auto operator*(const A& a, const B& b) {
+[[nodiscard]] constexpr auto operator*(const A& a, const B& b) {
   return geometric_antiproduct(a, b);
 }
 template <value A>
-constexpr auto operator~(const A& a) {
+[[nodiscard]] constexpr auto operator~(const A& a) {
   return antireverse(a);
 }
 template <value A>
-constexpr auto operator!(const A& a) {
+[[nodiscard]] constexpr auto operator!(const A& a) {
   return right_complement(a);
 }
 

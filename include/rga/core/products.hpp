@@ -38,7 +38,7 @@ struct plan_data {
 // no instantiation. Written for the compilers' constant evaluators: plain arrays (no operator[]
 // calls), builtins for the bit scans, two passes over the operand blade pairs (count, place).
 template <std::size_t Cap, std::size_t NB>
-constexpr plan_data<Cap> compute_plan(const table_entry* table, const shape_t* rows, shape_t sa, shape_t sb,
+[[nodiscard]] constexpr plan_data<Cap> compute_plan(const table_entry* table, const shape_t* rows, shape_t sa, shape_t sb,
                                       bool binary, shape_t keep) {
   struct found {  // no default member initializers: the array is not zero-filled first
     std::uint8_t i, j, index;
@@ -125,7 +125,7 @@ using binary_plan = product_plan<Alg, Op, SA, SB, Keep, true>;
 template <class Alg, class Op, shape_t SA, shape_t Keep = ~shape_t{0}>
 using unary_plan = product_plan<Alg, Op, SA, 0, Keep, false>;
 
-constexpr int abs_int(int c) { return c < 0 ? -c : c; }
+[[nodiscard]] constexpr int abs_int(int c) { return c < 0 ? -c : c; }
 
 // One term into its slot: the first term of a slot starts it (negated only when every term of
 // the slot is negative), the others add or subtract |coef| * x (* y), with no multiply for a unit
@@ -194,7 +194,7 @@ using unary_terms = std::make_index_sequence<unary_plan<algebra_of<A>, Op, shape
 // and no inner lambda: the number of functions per product is what compile time grows with (each
 // is a function the optimizer processes and inlines), far more than the number of terms.
 template <class Op, shape_t Keep, class A, class B, std::size_t... K>
-constexpr auto binary_product(const A& a, const B& b, std::index_sequence<K...>) {
+[[nodiscard]] constexpr auto binary_product(const A& a, const B& b, std::index_sequence<K...>) {
   using Alg = algebra_of<A>;
   using T = common_scalar_t<scalar_of<A>, scalar_of<B>>;
   using Plan = binary_plan<Alg, Op, shape_of<A>, shape_of<B>, Keep>;
@@ -212,7 +212,7 @@ constexpr auto binary_product(const A& a, const B& b, std::index_sequence<K...>)
 }
 
 template <class Op, shape_t Keep, class A, std::size_t... K>
-constexpr auto unary_product(const A& a, std::index_sequence<K...>) {
+[[nodiscard]] constexpr auto unary_product(const A& a, std::index_sequence<K...>) {
   using Alg = algebra_of<A>;
   using T = scalar_of<A>;
   using Plan = unary_plan<Alg, Op, shape_of<A>, Keep>;
@@ -234,13 +234,13 @@ constexpr auto unary_product(const A& a, std::index_sequence<K...>) {
 // reaches; an identically zero product has the empty shape.
 // Keep restricts the result to those blades (the rest are not computed).
 template <class Op, shape_t Keep = ~shape_t{0}, value A, value B>
-constexpr auto apply_binary(const A& a, const B& b) {
+[[nodiscard]] constexpr auto apply_binary(const A& a, const B& b) {
   check_same_algebra<A, B>();
   return detail::binary_product<Op, Keep>(a, b, detail::binary_terms<Op, Keep, A, B>{});
 }
 
 template <class Op, shape_t Keep = ~shape_t{0}, value A>
-constexpr auto apply_unary(const A& a) {
+[[nodiscard]] constexpr auto apply_unary(const A& a) {
   return detail::unary_product<Op, Keep>(a, detail::unary_terms<Op, Keep, A>{});
 }
 
@@ -252,78 +252,78 @@ inline constexpr shape_t product_shape = detail::binary_plan<algebra_of<A>, Op, 
 // apply_unary: one function fewer per kernel, 5 % of every_product.cpp's compile time (2.31
 // against 2.43 s of g++ CPU, best of 5).
 template <value A, value B>
-constexpr auto wedge(const A& a, const B& b) {
+[[nodiscard]] constexpr auto wedge(const A& a, const B& b) {
   check_same_algebra<A, B>();
   return detail::binary_product<ops::wedge, ~shape_t{0}>(a, b, detail::binary_terms<ops::wedge, ~shape_t{0}, A, B>{});
 }
 template <value A, value B>
-constexpr auto antiwedge(const A& a, const B& b) {
+[[nodiscard]] constexpr auto antiwedge(const A& a, const B& b) {
   check_same_algebra<A, B>();
   return detail::binary_product<ops::antiwedge, ~shape_t{0}>(a, b, detail::binary_terms<ops::antiwedge, ~shape_t{0}, A, B>{});
 }
 template <value A, value B>
-constexpr auto geometric_product(const A& a, const B& b) {
+[[nodiscard]] constexpr auto geometric_product(const A& a, const B& b) {
   check_same_algebra<A, B>();
   return detail::binary_product<ops::geometric_product, ~shape_t{0}>(a, b, detail::binary_terms<ops::geometric_product, ~shape_t{0}, A, B>{});
 }
 template <value A, value B>
-constexpr auto geometric_antiproduct(const A& a, const B& b) {
+[[nodiscard]] constexpr auto geometric_antiproduct(const A& a, const B& b) {
   check_same_algebra<A, B>();
   return detail::binary_product<ops::geometric_antiproduct, ~shape_t{0}>(a, b, detail::binary_terms<ops::geometric_antiproduct, ~shape_t{0}, A, B>{});
 }
 template <value A, value B>
-constexpr auto dot(const A& a, const B& b) {
+[[nodiscard]] constexpr auto dot(const A& a, const B& b) {
   check_same_algebra<A, B>();
   return detail::binary_product<ops::dot, ~shape_t{0}>(a, b, detail::binary_terms<ops::dot, ~shape_t{0}, A, B>{});
 }
 template <value A, value B>
-constexpr auto antidot(const A& a, const B& b) {
+[[nodiscard]] constexpr auto antidot(const A& a, const B& b) {
   check_same_algebra<A, B>();
   return detail::binary_product<ops::antidot, ~shape_t{0}>(a, b, detail::binary_terms<ops::antidot, ~shape_t{0}, A, B>{});
 }
 
 template <value A>
-constexpr auto right_complement(const A& a) {
+[[nodiscard]] constexpr auto right_complement(const A& a) {
   return detail::unary_product<ops::right_complement, ~shape_t{0}>(a, detail::unary_terms<ops::right_complement, ~shape_t{0}, A>{});
 }
 template <value A>
-constexpr auto left_complement(const A& a) {
+[[nodiscard]] constexpr auto left_complement(const A& a) {
   return detail::unary_product<ops::left_complement, ~shape_t{0}>(a, detail::unary_terms<ops::left_complement, ~shape_t{0}, A>{});
 }
 template <value A>
-constexpr auto reverse(const A& a) {
+[[nodiscard]] constexpr auto reverse(const A& a) {
   return detail::unary_product<ops::reverse, ~shape_t{0}>(a, detail::unary_terms<ops::reverse, ~shape_t{0}, A>{});
 }
 template <value A>
-constexpr auto antireverse(const A& a) {
+[[nodiscard]] constexpr auto antireverse(const A& a) {
   return detail::unary_product<ops::antireverse, ~shape_t{0}>(a, detail::unary_terms<ops::antireverse, ~shape_t{0}, A>{});
 }
 template <value A>
-constexpr auto bulk(const A& a) {
+[[nodiscard]] constexpr auto bulk(const A& a) {
   return detail::unary_product<ops::bulk, ~shape_t{0}>(a, detail::unary_terms<ops::bulk, ~shape_t{0}, A>{});
 }
 template <value A>
-constexpr auto weight(const A& a) {
+[[nodiscard]] constexpr auto weight(const A& a) {
   return detail::unary_product<ops::weight, ~shape_t{0}>(a, detail::unary_terms<ops::weight, ~shape_t{0}, A>{});
 }
 template <value A>
-constexpr auto bulk_dual(const A& a) {
+[[nodiscard]] constexpr auto bulk_dual(const A& a) {
   return detail::unary_product<ops::bulk_dual, ~shape_t{0}>(a, detail::unary_terms<ops::bulk_dual, ~shape_t{0}, A>{});
 }
 template <value A>
-constexpr auto weight_dual(const A& a) {
+[[nodiscard]] constexpr auto weight_dual(const A& a) {
   return detail::unary_product<ops::weight_dual, ~shape_t{0}>(a, detail::unary_terms<ops::weight_dual, ~shape_t{0}, A>{});
 }
 template <value A>
-constexpr auto left_bulk_dual(const A& a) {
+[[nodiscard]] constexpr auto left_bulk_dual(const A& a) {
   return detail::unary_product<ops::left_bulk_dual, ~shape_t{0}>(a, detail::unary_terms<ops::left_bulk_dual, ~shape_t{0}, A>{});
 }
 template <value A>
-constexpr auto left_weight_dual(const A& a) {
+[[nodiscard]] constexpr auto left_weight_dual(const A& a) {
   return detail::unary_product<ops::left_weight_dual, ~shape_t{0}>(a, detail::unary_terms<ops::left_weight_dual, ~shape_t{0}, A>{});
 }
 template <value A>
-constexpr auto attitude(const A& a) {
+[[nodiscard]] constexpr auto attitude(const A& a) {
   return detail::unary_product<ops::attitude, ~shape_t{0}>(a, detail::unary_terms<ops::attitude, ~shape_t{0}, A>{});
 }
 

@@ -46,7 +46,7 @@ inline constexpr bool scaled_norms = scale_traits<T>::enabled;
 
 // 2^k by repeated squaring: exact while every step is in range (|k| < max_exponent).
 template <class T>
-constexpr T pow2_of(long k) {
+[[nodiscard]] constexpr T pow2_of(long k) {
   T r(1), b(k < 0 ? T(0.5) : T(2));
   unsigned long n = k < 0 ? static_cast<unsigned long>(-k) : static_cast<unsigned long>(k);
   while (n != 0) {
@@ -64,7 +64,7 @@ const T& pow2_cached() {
   return v;
 }
 template <class T, long k>
-constexpr T pow2() {
+[[nodiscard]] constexpr T pow2() {
   if constexpr (std::is_floating_point_v<T>) {
     constexpr T v = pow2_of<T>(k);
     return v;
@@ -76,11 +76,11 @@ constexpr T pow2() {
 
 // The safe range of a sum of squares.
 template <class T>
-constexpr T squares_low() {
+[[nodiscard]] constexpr T squares_low() {
   return pow2<T, -scale_traits<T>::L>();
 }
 template <class T>
-constexpr bool squares_in_range(const T& s) {
+[[nodiscard]] constexpr bool squares_in_range(const T& s) {
   if constexpr (std::is_floating_point_v<T>)
     return s >= squares_low<T>() && s <= std::numeric_limits<T>::max();
   else
@@ -89,13 +89,13 @@ constexpr bool squares_in_range(const T& s) {
 // The range of a root (a norm, or a product of two) in which nothing squared or multiplied
 // before it over- or underflowed: [2^−⌊L/2⌋, 2^(E/2 − 1)].
 template <class T>
-constexpr bool roots_in_range(const T& r) {
+[[nodiscard]] constexpr bool roots_in_range(const T& r) {
   return r >= pow2<T, -(scale_traits<T>::L / 2)>() && r <= pow2<T, scale_traits<T>::E / 2 - 1>();
 }
 // The power of two that brings the components of a value whose sum of squares s is out of range
 // into it: 2^−K when s overflowed, 2^K when it is small (NaN: 2^K, and NaN stays NaN).
 template <class T>
-constexpr T rescale_factor(const T& s) {
+[[nodiscard]] constexpr T rescale_factor(const T& s) {
   if constexpr (std::is_floating_point_v<T>) {
     if (s > std::numeric_limits<T>::max()) return pow2<T, -scale_traits<T>::K>();
   } else {
@@ -106,14 +106,14 @@ constexpr T rescale_factor(const T& s) {
 
 // x · 2^k for any k of the type's range, in two exact steps (2^k itself may not be representable).
 template <class T>
-constexpr T times_pow2(const T& x, long k) {
+[[nodiscard]] constexpr T times_pow2(const T& x, long k) {
   const long h = k / 2;
   return T(T(x * pow2_of<T>(h)) * pow2_of<T>(k - h));
 }
 
 // ⌊log2 x⌋ for a finite x > 0 (constexpr: no frexp), by halving steps 2^(2^j).
 template <class T>
-constexpr long floor_log2(T x) {
+[[nodiscard]] constexpr long floor_log2(T x) {
   long top = 1;
   while (2 * top < scale_traits<T>::E) top *= 2;
   long e = 0;
@@ -132,24 +132,24 @@ constexpr long floor_log2(T x) {
 }
 
 template <value X, class F>
-constexpr auto scaled_by(const X& x, const F& f) {
+[[nodiscard]] constexpr auto scaled_by(const X& x, const F& f) {
   using T = scalar_of<X>;
   return map_coefficients<T>(x, [&](const T& c) { return T(c * f); });
 }
 
 template <value X>
-constexpr scalar_of<X> raw_weight_squared(const X& x) {
+[[nodiscard]] constexpr scalar_of<X> raw_weight_squared(const X& x) {
   return coefficient<antiscalar_index<algebra_of<X>>>(antidot(x, x));
 }
 template <value X>
-constexpr scalar_of<X> raw_bulk_squared(const X& x) {
+[[nodiscard]] constexpr scalar_of<X> raw_bulk_squared(const X& x) {
   return coefficient<scalar_index<algebra_of<X>>>(dot(x, x));
 }
 
 // max |c| over the components of x (used in constant evaluation only, where a square that
 // overflows is a compile error rather than ∞).
 template <value X>
-constexpr scalar_of<X> max_abs(const X& x) {
+[[nodiscard]] constexpr scalar_of<X> max_abs(const X& x) {
   using T = scalar_of<X>;
   const auto p = slot_pointers(x);
   T m(0);
@@ -161,7 +161,7 @@ constexpr scalar_of<X> max_abs(const X& x) {
 }
 // In constant evaluation: true when the squares of x's components could overflow.
 template <value X>
-constexpr bool too_large_to_square(const X& x) {
+[[nodiscard]] constexpr bool too_large_to_square(const X& x) {
   using T = scalar_of<X>;
   return max_abs(x) > pow2<T, scale_traits<T>::E / 2 - 3>();
 }
@@ -170,21 +170,21 @@ constexpr bool too_large_to_square(const X& x) {
 // cannot overflow the other part's components.
 struct weight_part {
   template <value X>
-  static constexpr auto of(const X& x) {
+  [[nodiscard]] static constexpr auto of(const X& x) {
     return weight(x);
   }
   template <value X>
-  static constexpr scalar_of<X> squared(const X& x) {
+  [[nodiscard]] static constexpr scalar_of<X> squared(const X& x) {
     return raw_weight_squared(x);
   }
 };
 struct bulk_part {
   template <value X>
-  static constexpr auto of(const X& x) {
+  [[nodiscard]] static constexpr auto of(const X& x) {
     return bulk(x);
   }
   template <value X>
-  static constexpr scalar_of<X> squared(const X& x) {
+  [[nodiscard]] static constexpr scalar_of<X> squared(const X& x) {
     return raw_bulk_squared(x);
   }
 };
@@ -196,7 +196,7 @@ struct scaled_squares {
   T s, f;
 };
 template <class Part, value X>
-constexpr scaled_squares<scalar_of<X>> rescaled(const X& x, const scalar_of<X>& s) {
+[[nodiscard]] constexpr scaled_squares<scalar_of<X>> rescaled(const X& x, const scalar_of<X>& s) {
   using T = scalar_of<X>;
   const auto y = Part::of(x);
   const T f = rescale_factor(s);
@@ -204,7 +204,7 @@ constexpr scaled_squares<scalar_of<X>> rescaled(const X& x, const scalar_of<X>& 
 }
 // s is out of its safe range or (constant evaluation) its squares would overflow.
 template <class Part, value X>
-constexpr bool needs_rescaling(const X& x, scalar_of<X>& s) {
+[[nodiscard]] constexpr bool needs_rescaling(const X& x, scalar_of<X>& s) {
   using T = scalar_of<X>;
   if (std::is_constant_evaluated() && too_large_to_square(Part::of(x))) {
     s = std::numeric_limits<T>::infinity();  // what the square would have been
@@ -215,7 +215,7 @@ constexpr bool needs_rescaling(const X& x, scalar_of<X>& s) {
 }
 
 template <class Part, value X>
-constexpr scalar_of<X> scaled_root(const X& x) {
+[[nodiscard]] constexpr scalar_of<X> scaled_root(const X& x) {
   using T = scalar_of<X>;
   if constexpr (scaled_norms<T>) {
     T s(0);
@@ -229,11 +229,11 @@ constexpr scalar_of<X> scaled_root(const X& x) {
   }
 }
 template <value X>
-constexpr scalar_of<X> weight_root(const X& x) {
+[[nodiscard]] constexpr scalar_of<X> weight_root(const X& x) {
   return scaled_root<weight_part>(x);
 }
 template <value X>
-constexpr scalar_of<X> bulk_root(const X& x) {
+[[nodiscard]] constexpr scalar_of<X> bulk_root(const X& x) {
   return scaled_root<bulk_part>(x);
 }
 
@@ -242,7 +242,7 @@ constexpr scalar_of<X> bulk_root(const X& x) {
 // when w is a normal number, else (w denormal or above max) divided as (c f)/w', which over- or
 // underflows only where c/w does.
 template <class Reason, value X>
-constexpr auto unitized_by_weight(const X& x) {
+[[nodiscard]] constexpr auto unitized_by_weight(const X& x) {
   using T = scalar_of<X>;
   if constexpr (scaled_norms<T>) {
     T w2(0);
@@ -268,7 +268,7 @@ constexpr auto unitized_by_weight(const X& x) {
 
 // The e with ‖x‖○ · 2^−e in [1, 2), 0 when the weight is zero or not finite.
 template <value X>
-constexpr long weight_exponent(const X& x) {
+[[nodiscard]] constexpr long weight_exponent(const X& x) {
   using T = scalar_of<X>;
   if constexpr (!scaled_norms<T>) {
     return 0;
@@ -280,7 +280,7 @@ constexpr long weight_exponent(const X& x) {
 }
 // x · 2^k, component by component (exact where the results are normal).
 template <value X>
-constexpr X times_pow2_each(const X& x, long k) {
+[[nodiscard]] constexpr X times_pow2_each(const X& x, long k) {
   using T = scalar_of<X>;
   if (k == 0) return x;
   static_assert(scaled_norms<T>);
@@ -289,7 +289,7 @@ constexpr X times_pow2_each(const X& x, long k) {
 // x times the power of two that brings its weight norm into [1, 2): the same value, exactly, for
 // formulas that multiply two operands (distance, angle, constrain).
 template <value X>
-constexpr X weight_prescaled(const X& x) {
+[[nodiscard]] constexpr X weight_prescaled(const X& x) {
   if constexpr (!scaled_norms<scalar_of<X>>)
     return x;
   else
@@ -299,7 +299,7 @@ constexpr X weight_prescaled(const X& x) {
 // In the range where products of two components and their squares neither overflow nor
 // underflow: every non-zero |c| in [2^−⌊L/4⌋, 2^⌊E/4 − 2⌋].
 template <value X>
-constexpr bool components_moderate(const X& x) {
+[[nodiscard]] constexpr bool components_moderate(const X& x) {
   using T = scalar_of<X>;
   if constexpr (!scaled_norms<T>) {
     return true;

@@ -26,7 +26,7 @@ using unary_table = std::array<table_entry, blade_count<A>>;
 
 // Sign of reordering canonical(a) canonical(b) into ascending order: each vector of b passes
 // every vector of a with a larger index.
-constexpr int reorder_sign(std::uint32_t a, std::uint32_t b) {
+[[nodiscard]] constexpr int reorder_sign(std::uint32_t a, std::uint32_t b) {
   int swaps = 0;
   for (std::uint32_t x = b; x != 0; x &= x - 1) swaps += __builtin_popcount(a >> (__builtin_ctz(x) + 1));
   return (swaps % 2) ? -1 : 1;
@@ -51,7 +51,7 @@ struct flat_basis {
 
   // Product of named blades i and j under the geometric product (or, with exterior = true, the
   // wedge product, which keeps only disjoint blades).
-  constexpr table_entry product(std::size_t i, std::size_t j, bool exterior) const {
+  [[nodiscard]] constexpr table_entry product(std::size_t i, std::size_t j, bool exterior) const {
     const std::uint32_t common = mask[i] & mask[j];
     if (exterior && common) return {};
     int coef = sign[i] * sign[j] * reorder_sign(mask[i], mask[j]);
@@ -64,12 +64,12 @@ struct flat_basis {
 
 // Product of named blades i and j (see flat_basis::product).
 template <algebra_descriptor A>
-constexpr table_entry named_product(std::size_t i, std::size_t j, bool exterior) {
+[[nodiscard]] constexpr table_entry named_product(std::size_t i, std::size_t j, bool exterior) {
   return flat_basis<A>{}.product(i, j, exterior);
 }
 
 template <algebra_descriptor A>
-constexpr binary_table<A> make_product_table(bool exterior) {
+[[nodiscard]] constexpr binary_table<A> make_product_table(bool exterior) {
   const flat_basis<A> basis{};
   binary_table<A> t{};
   table_entry* const out = t.data();
@@ -80,7 +80,7 @@ constexpr binary_table<A> make_product_table(bool exterior) {
 
 // Complements: u ^ right(u) = antiscalar, left(u) ^ u = antiscalar.
 template <algebra_descriptor A>
-constexpr unary_table<A> make_complement_table(bool right) {
+[[nodiscard]] constexpr unary_table<A> make_complement_table(bool right) {
   const flat_basis<A> basis{};
   unary_table<A> t{};
   table_entry* const out = t.data();
@@ -96,7 +96,7 @@ constexpr unary_table<A> make_complement_table(bool right) {
 
 // Composition of unary maps: (f after g)(u).
 template <algebra_descriptor A>
-constexpr unary_table<A> compose(const unary_table<A>& f, const unary_table<A>& g) {
+[[nodiscard]] constexpr unary_table<A> compose(const unary_table<A>& f, const unary_table<A>& g) {
   unary_table<A> t{};
   table_entry* const out = t.data();
   const table_entry* const fs = f.data();
@@ -111,7 +111,7 @@ constexpr unary_table<A> compose(const unary_table<A>& f, const unary_table<A>& 
 
 // De Morgan: left(op(right(a), right(b))), the anti-operation of a binary table.
 template <algebra_descriptor A>
-constexpr binary_table<A> make_anti_table(const binary_table<A>& op) {
+[[nodiscard]] constexpr binary_table<A> make_anti_table(const binary_table<A>& op) {
   const auto right = make_complement_table<A>(true);
   const auto left = make_complement_table<A>(false);
   const table_entry* const r = right.data();
@@ -130,7 +130,7 @@ constexpr binary_table<A> make_anti_table(const binary_table<A>& op) {
 
 // Reverse (sign by grade) and antireverse (sign by antigrade).
 template <algebra_descriptor A>
-constexpr unary_table<A> make_reverse_table(bool anti) {
+[[nodiscard]] constexpr unary_table<A> make_reverse_table(bool anti) {
   const flat_basis<A> basis{};
   unary_table<A> t{};
   table_entry* const out = t.data();
@@ -145,7 +145,7 @@ constexpr unary_table<A> make_reverse_table(bool anti) {
 // Metric exomorphism G (bulk): scales a blade by the product of its vectors' metric entries.
 // Antimetric exomorphism (weight): by the product over the vectors it lacks. So G * antiG = det.
 template <algebra_descriptor A>
-constexpr unary_table<A> make_metric_table(bool anti) {
+[[nodiscard]] constexpr unary_table<A> make_metric_table(bool anti) {
   const flat_basis<A> basis{};
   unary_table<A> t{};
   table_entry* const out = t.data();
@@ -160,7 +160,7 @@ constexpr unary_table<A> make_metric_table(bool anti) {
 
 // Dot (a^T G b, scalar) and antidot (a^T antiG b, antiscalar): only equal blades pair up.
 template <algebra_descriptor A>
-constexpr binary_table<A> make_dot_table(bool anti) {
+[[nodiscard]] constexpr binary_table<A> make_dot_table(bool anti) {
   const auto metric = make_metric_table<A>(anti);
   const table_entry* const g = metric.data();
   binary_table<A> t{};

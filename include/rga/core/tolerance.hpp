@@ -31,7 +31,7 @@ inline constexpr bool unit_checked = std::numeric_limits<T>::is_specialized;
 
 // 2^−⌊digits/2⌋ for inexact scalars, 0 for exact ones.
 template <class T>
-constexpr T unit_tolerance() {
+[[nodiscard]] constexpr T unit_tolerance() {
   using L = std::numeric_limits<T>;
   if constexpr (L::is_exact) {
     return T(0);
@@ -54,7 +54,7 @@ inline constexpr bool runtime_unit_checks = false;
 // the norms, so a release build computes nothing.
 // (Callers guard it with `if constexpr (unit_checked<T>)`: other scalars may lack `<=`.)
 template <class T>
-constexpr bool unit_check_active() {
+[[nodiscard]] constexpr bool unit_check_active() {
   return unit_checked<T> && (std::is_constant_evaluated() || runtime_unit_checks);
 }
 

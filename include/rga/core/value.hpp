@@ -31,19 +31,19 @@ template <value X>
 inline constexpr shape_t shape_of = value_traits<std::remove_cvref_t<X>>::shape;
 
 template <std::size_t Slot, value X>
-constexpr const scalar_of<X>& get_slot(const X& x) {
+[[nodiscard]] constexpr const scalar_of<X>& get_slot(const X& x) {
   return value_traits<std::remove_cvref_t<X>>::template get<Slot>(x);
 }
 
 // The number of coefficients a shape stores, and the storage slot of a blade in it.
-constexpr std::size_t shape_size(shape_t s) { return static_cast<std::size_t>(std::popcount(s)); }
-constexpr std::size_t slot_of(shape_t s, std::size_t blade) {
+[[nodiscard]] constexpr std::size_t shape_size(shape_t s) { return static_cast<std::size_t>(std::popcount(s)); }
+[[nodiscard]] constexpr std::size_t slot_of(shape_t s, std::size_t blade) {
   return shape_size(s & ((shape_t{1} << blade) - 1));
 }
-constexpr bool has_blade(shape_t s, std::size_t blade) { return (s >> blade) & 1u; }
+[[nodiscard]] constexpr bool has_blade(shape_t s, std::size_t blade) { return (s >> blade) & 1u; }
 
 // The blade index stored in slot k of shape s.
-constexpr std::size_t blade_at(shape_t s, std::size_t k) {
+[[nodiscard]] constexpr std::size_t blade_at(shape_t s, std::size_t k) {
   for (std::size_t b = 0; b < 64; ++b)
     if (has_blade(s, b) && k-- == 0) return b;
   return 64;
@@ -58,7 +58,7 @@ concept operand = value<X> || expression<X>;
 
 // Evaluates an expression computing only the blades in Keep (defined in expr/expression.hpp).
 template <shape_t Keep, expression E>
-constexpr auto eval_keep(const E& e);
+[[nodiscard]] constexpr auto eval_keep(const E& e);
 
 // A scalar is anything that is not an rga value or expression (double, int, a Multiprecision number, ...).
 template <class S>

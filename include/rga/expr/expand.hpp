@@ -45,7 +45,7 @@ struct trace_context {
   constexpr explicit trace_context(std::size_t groups) : group_begin(groups + 1) { group_begin[0] = 1; }
 
   // Opens the next group with n variables; returns its first id.
-  constexpr std::size_t open_group(std::size_t n) {
+  [[nodiscard]] constexpr std::size_t open_group(std::size_t n) {
     const std::size_t first = group_begin[opened];
     if (first + n > max_variables + 1) fused_expression_has_too_many_variables();
     group_begin[++opened] = static_cast<std::uint16_t>(first + n);
@@ -56,14 +56,14 @@ struct trace_context {
 // The raw (uncombined) term counts per blade, saturated: a bound on what a node can produce.
 using term_bound = std::array<std::uint64_t, 64>;
 inline constexpr std::uint64_t bound_cap = std::uint64_t{1} << 40;
-constexpr std::uint64_t saturated(std::uint64_t x) { return x < bound_cap ? x : bound_cap; }
+[[nodiscard]] constexpr std::uint64_t saturated(std::uint64_t x) { return x < bound_cap ? x : bound_cap; }
 // x · y for two saturated bounds, saturated without wrapping (x, y ≤ bound_cap).
-constexpr std::uint64_t saturated_product(std::uint64_t x, std::uint64_t y) {
+[[nodiscard]] constexpr std::uint64_t saturated_product(std::uint64_t x, std::uint64_t y) {
   return (y != 0 && x > bound_cap / y) ? bound_cap : x * y;
 }
 
 template <class Alg, shape_t S>
-constexpr term_bound shape_bound() {
+[[nodiscard]] constexpr term_bound shape_bound() {
   term_bound b{};
   for (std::size_t k = 0; k < blade_count<Alg>; ++k) b[k] = has_blade(S, k) ? 1 : 0;
   return b;
@@ -71,7 +71,7 @@ constexpr term_bound shape_bound() {
 
 // Variables first, …, first + size(S) - 1 on the blades of S.
 template <class Alg, shape_t S>
-constexpr poly_set variables_poly_set(std::size_t first) {
+[[nodiscard]] constexpr poly_set variables_poly_set(std::size_t first) {
   poly_set p{buffer<poly_term>(shape_size(S), uninitialized), buffer<std::uint32_t>(blade_count<Alg> + 1)};
   for (std::size_t k = 0, slot = 0; k < blade_count<Alg>; ++k) {
     if (has_blade(S, k)) p.terms[slot] = {variable_monomial(first + slot), 1}, ++slot;
@@ -83,36 +83,36 @@ constexpr poly_set variables_poly_set(std::size_t first) {
 template <value V>
 struct expand<leaf<V>> {
   using algebra = algebra_of<V>;
-  static constexpr auto collect(const leaf<V>& n) { return std::tuple<V>(n.v); }
+  [[nodiscard]] static constexpr auto collect(const leaf<V>& n) { return std::tuple<V>(n.v); }
 
   static constexpr std::size_t leaves = 1;
   static constexpr std::size_t degree = 1;
-  static constexpr term_bound bound() { return shape_bound<algebra, shape_of<V>>(); }
-  static constexpr poly_set run(trace_context& ctx) {
+  [[nodiscard]] static constexpr term_bound bound() { return shape_bound<algebra, shape_of<V>>(); }
+  [[nodiscard]] static constexpr poly_set run(trace_context& ctx) {
     return variables_poly_set<algebra, shape_of<V>>(ctx.open_group(shape_size(shape_of<V>)));
   }
 };
 template <class Alg, shape_t S, std::size_t I>
 struct expand<placeholder<Alg, S, I>> {
   using algebra = Alg;
-  static constexpr auto collect(const placeholder<Alg, S, I>&) { return std::tuple<>(); }
+  [[nodiscard]] static constexpr auto collect(const placeholder<Alg, S, I>&) { return std::tuple<>(); }
 
   static constexpr std::size_t leaves = 0;
   static constexpr std::size_t degree = 1;
-  static constexpr term_bound bound() { return shape_bound<Alg, S>(); }
-  static constexpr poly_set run(trace_context& ctx) { return variables_poly_set<Alg, S>(ctx.group_begin[I]); }
+  [[nodiscard]] static constexpr term_bound bound() { return shape_bound<Alg, S>(); }
+  [[nodiscard]] static constexpr poly_set run(trace_context& ctx) { return variables_poly_set<Alg, S>(ctx.group_begin[I]); }
 };
 template <class Op, class L, class R>
 struct expand<binary_node<Op, L, R>> {
   using algebra = typename expand<L>::algebra;
   static constexpr std::size_t nb = blade_count<algebra>;
-  static constexpr auto collect(const binary_node<Op, L, R>& n) {
+  [[nodiscard]] static constexpr auto collect(const binary_node<Op, L, R>& n) {
     return std::tuple_cat(expand<L>::collect(n.l), expand<R>::collect(n.r));
   }
 
   static constexpr std::size_t leaves = expand<L>::leaves + expand<R>::leaves;
   static constexpr std::size_t degree = expand<L>::degree + expand<R>::degree;
-  static constexpr term_bound bound() {
+  [[nodiscard]] static constexpr term_bound bound() {
     const term_bound l = expand<L>::bound(), r = expand<R>::bound();
     const table_entry* const table = Op::template table<algebra>.data();
     const shape_t* const rows = nonzero_rows<Op, algebra>.data();
@@ -130,7 +130,7 @@ struct expand<binary_node<Op, L, R>> {
     }
     return out;
   }
-  static constexpr poly_set run(trace_context& ctx) {
+  [[nodiscard]] static constexpr poly_set run(trace_context& ctx) {
     const poly_set l = expand<L>::run(ctx);
     const poly_set r = expand<R>::run(ctx);
     const table_entry* const table = Op::template table<algebra>.data();
@@ -171,11 +171,11 @@ template <class Op, class E>
 struct expand<unary_node<Op, E>> {
   using algebra = typename expand<E>::algebra;
   static constexpr std::size_t nb = blade_count<algebra>;
-  static constexpr auto collect(const unary_node<Op, E>& n) { return expand<E>::collect(n.e); }
+  [[nodiscard]] static constexpr auto collect(const unary_node<Op, E>& n) { return expand<E>::collect(n.e); }
 
   static constexpr std::size_t leaves = expand<E>::leaves;
   static constexpr std::size_t degree = expand<E>::degree;
-  static constexpr term_bound bound() {
+  [[nodiscard]] static constexpr term_bound bound() {
     const term_bound x = expand<E>::bound();
     const auto& table = Op::template table<algebra>;
     term_bound out{};
@@ -183,7 +183,7 @@ struct expand<unary_node<Op, E>> {
       if (table[a].coef != 0) out[table[a].index] = saturated(out[table[a].index] + x[a]);
     return out;
   }
-  static constexpr poly_set run(trace_context& ctx) {
+  [[nodiscard]] static constexpr poly_set run(trace_context& ctx) {
     const poly_set x = expand<E>::run(ctx);
     const auto& table = Op::template table<algebra>;
     term_accumulator acc(x.terms.size());
@@ -198,19 +198,19 @@ template <bool Sub, class L, class R>
 struct expand<sum_node<Sub, L, R>> {
   using algebra = typename expand<L>::algebra;
   static constexpr std::size_t nb = blade_count<algebra>;
-  static constexpr auto collect(const sum_node<Sub, L, R>& n) {
+  [[nodiscard]] static constexpr auto collect(const sum_node<Sub, L, R>& n) {
     return std::tuple_cat(expand<L>::collect(n.l), expand<R>::collect(n.r));
   }
 
   static constexpr std::size_t leaves = expand<L>::leaves + expand<R>::leaves;
   static constexpr std::size_t degree = expand<L>::degree > expand<R>::degree ? expand<L>::degree : expand<R>::degree;
-  static constexpr term_bound bound() {
+  [[nodiscard]] static constexpr term_bound bound() {
     term_bound l = expand<L>::bound();
     const term_bound r = expand<R>::bound();
     for (std::size_t b = 0; b < nb; ++b) l[b] = saturated(l[b] + r[b]);
     return l;
   }
-  static constexpr poly_set run(trace_context& ctx) {
+  [[nodiscard]] static constexpr poly_set run(trace_context& ctx) {
     const poly_set l = expand<L>::run(ctx);
     const poly_set r = expand<R>::run(ctx);
     term_accumulator acc(l.terms.size() + r.terms.size());
@@ -225,12 +225,12 @@ struct expand<sum_node<Sub, L, R>> {
 template <class E>
 struct expand<negate_node<E>> {
   using algebra = typename expand<E>::algebra;
-  static constexpr auto collect(const negate_node<E>& n) { return expand<E>::collect(n.e); }
+  [[nodiscard]] static constexpr auto collect(const negate_node<E>& n) { return expand<E>::collect(n.e); }
 
   static constexpr std::size_t leaves = expand<E>::leaves;
   static constexpr std::size_t degree = expand<E>::degree;
-  static constexpr term_bound bound() { return expand<E>::bound(); }
-  static constexpr poly_set run(trace_context& ctx) {
+  [[nodiscard]] static constexpr term_bound bound() { return expand<E>::bound(); }
+  [[nodiscard]] static constexpr poly_set run(trace_context& ctx) {
     poly_set x = expand<E>::run(ctx);
     for (std::size_t i = 0; i < x.terms.size(); ++i) x.terms[i].coef = -x.terms[i].coef;
     return x;
@@ -241,7 +241,7 @@ struct expand<negate_node<E>> {
 template <class E, class S, bool Div>
 struct expand<scaled_node<E, S, Div>> {
   using algebra = typename expand<E>::algebra;
-  static constexpr auto collect(const scaled_node<E, S, Div>& n) {
+  [[nodiscard]] static constexpr auto collect(const scaled_node<E, S, Div>& n) {
     if constexpr (Div)
       return std::tuple_cat(expand<E>::collect(n.e), std::tuple<reciprocal_of<S>>(reciprocal_of<S>{n.s}));
     else
@@ -250,8 +250,8 @@ struct expand<scaled_node<E, S, Div>> {
 
   static constexpr std::size_t leaves = expand<E>::leaves + 1;
   static constexpr std::size_t degree = expand<E>::degree + 1;
-  static constexpr term_bound bound() { return expand<E>::bound(); }
-  static constexpr poly_set run(trace_context& ctx) {
+  [[nodiscard]] static constexpr term_bound bound() { return expand<E>::bound(); }
+  [[nodiscard]] static constexpr poly_set run(trace_context& ctx) {
     poly_set x = expand<E>::run(ctx);
     const monomial s = variable_monomial(ctx.open_group(1));
     for (std::size_t i = 0; i < x.terms.size(); ++i) x.terms[i].key = multiply(x.terms[i].key, s);
@@ -261,7 +261,7 @@ struct expand<scaled_node<E, S, Div>> {
 
 // The leaf values in the same depth-first order, by value (a division's leaf is 1 / s).
 template <class E>
-constexpr auto collect_leaves(const E& e) {
+[[nodiscard]] constexpr auto collect_leaves(const E& e) {
   return expand<E>::collect(e);
 }
 

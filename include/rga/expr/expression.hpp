@@ -101,7 +101,7 @@ inline constexpr shape_t expr_shape = expr_traits<std::remove_cvref_t<E>>::shape
 
 namespace detail {
 template <operand X>
-constexpr auto as_expression(const X& x) {
+[[nodiscard]] constexpr auto as_expression(const X& x) {
   if constexpr (expression<X>)
     return x;
   else
@@ -120,14 +120,14 @@ constexpr void check_same_algebra_expr() {
 }  // namespace detail
 
 template <value V>
-constexpr leaf<V> lazy(const V& v) {
+[[nodiscard]] constexpr leaf<V> lazy(const V& v) {
   return {{}, v};
 }
 
 // ---- demand-driven evaluation ----
 namespace detail {
 template <shape_t Keep, value V>
-constexpr auto project_value(const V& v) {
+[[nodiscard]] constexpr auto project_value(const V& v) {
   constexpr shape_t s = shape_of<V> & Keep;
   if constexpr (s == shape_of<V>) {
     return v;
@@ -143,40 +143,40 @@ constexpr auto project_value(const V& v) {
 
 namespace detail {
 template <shape_t Keep, class Op, class L, class R>
-constexpr auto eval_node(const binary_node<Op, L, R>& n) {
+[[nodiscard]] constexpr auto eval_node(const binary_node<Op, L, R>& n) {
   using Alg = typename expr_traits<L>::algebra_type;
   using Plan = binary_plan<Alg, Op, expr_traits<L>::shape, expr_traits<R>::shape, Keep>;
   return apply_binary<Op, Keep>(eval_keep<Plan::needed_a>(n.l), eval_keep<Plan::needed_b>(n.r));
 }
 template <shape_t Keep, class Op, class E>
-constexpr auto eval_node(const unary_node<Op, E>& n) {
+[[nodiscard]] constexpr auto eval_node(const unary_node<Op, E>& n) {
   using Alg = typename expr_traits<E>::algebra_type;
   using Plan = unary_plan<Alg, Op, expr_traits<E>::shape, Keep>;
   return apply_unary<Op, Keep>(eval_keep<Plan::needed_a>(n.e));
 }
 template <shape_t Keep, bool Sub, class L, class R>
-constexpr auto eval_node(const sum_node<Sub, L, R>& n) {
+[[nodiscard]] constexpr auto eval_node(const sum_node<Sub, L, R>& n) {
   return add_values<Sub>(eval_keep<Keep>(n.l), eval_keep<Keep>(n.r));
 }
 template <shape_t Keep, class E, class S, bool Div>
-constexpr auto eval_node(const scaled_node<E, S, Div>& n) {
+[[nodiscard]] constexpr auto eval_node(const scaled_node<E, S, Div>& n) {
   if constexpr (Div)
     return eval_keep<Keep>(n.e) / n.s;
   else
     return n.s * eval_keep<Keep>(n.e);
 }
 template <shape_t Keep, class E>
-constexpr auto eval_node(const negate_node<E>& n) {
+[[nodiscard]] constexpr auto eval_node(const negate_node<E>& n) {
   return -eval_keep<Keep>(n.e);
 }
 template <shape_t Keep, class Alg, shape_t S, std::size_t I>
-constexpr auto eval_node(const placeholder<Alg, S, I>&) {
+[[nodiscard]] constexpr auto eval_node(const placeholder<Alg, S, I>&) {
   static_assert(I != I, "rga: a fuse placeholder escaped its kernel and cannot be evaluated");
 }
 }  // namespace detail
 
 template <shape_t Keep, expression E>
-constexpr auto eval_keep(const E& e) {
+[[nodiscard]] constexpr auto eval_keep(const E& e) {
   if constexpr (requires { e.v; })
     return detail::project_value<Keep>(e.v);
   else
@@ -185,7 +185,7 @@ constexpr auto eval_keep(const E& e) {
 
 // The value of an operand: expressions are evaluated, values returned as they are.
 template <operand X>
-constexpr auto eval(const X& x) {
+[[nodiscard]] constexpr auto eval(const X& x) {
   if constexpr (expression<X>)
     return eval_keep<~shape_t{0}>(x);
   else
@@ -195,7 +195,7 @@ constexpr auto eval(const X& x) {
 // Evaluates onto Target's blades only: a projection, for an expression whose other blades are
 // known to vanish (lazy(Q) * p * ~lazy(Q) for a unit motor) or are not wanted.
 template <class Target, expression E>
-constexpr Target keep(const E& e) {
+[[nodiscard]] constexpr Target keep(const E& e) {
   Target t{};
   assign_components(t, eval_keep<shape_of<Target>>(e));
   return t;
@@ -205,14 +205,14 @@ constexpr Target keep(const E& e) {
 #define RGA_DETAIL_LAZY_BINARY(name, Op)                                                  \
   template <operand A, operand B>                                                         \
     requires(expression<A> || expression<B>)                                              \
-  constexpr auto name(const A& a, const B& b) {                                           \
+  [[nodiscard]] constexpr auto name(const A& a, const B& b) {                                           \
     detail::check_same_algebra_expr<A, B>();                                              \
     return binary_node<Op, detail::as_expression_t<A>, detail::as_expression_t<B>>{       \
         {}, detail::as_expression(a), detail::as_expression(b)};                          \
   }
 #define RGA_DETAIL_LAZY_UNARY(name, Op)                                                   \
   template <expression A>                                                                 \
-  constexpr auto name(const A& a) {                                                       \
+  [[nodiscard]] constexpr auto name(const A& a) {                                                       \
     return unary_node<Op, std::remove_cvref_t<A>>{{}, a};                                 \
   }
 
@@ -243,46 +243,46 @@ RGA_DETAIL_LAZY_UNARY(operator!, ops::right_complement)
 
 template <operand A, operand B>
   requires(expression<A> || expression<B>)
-constexpr auto operator+(const A& a, const B& b) {
+[[nodiscard]] constexpr auto operator+(const A& a, const B& b) {
   detail::check_same_algebra_expr<A, B>();
   return sum_node<false, detail::as_expression_t<A>, detail::as_expression_t<B>>{{}, detail::as_expression(a),
                                                                                  detail::as_expression(b)};
 }
 template <operand A, operand B>
   requires(expression<A> || expression<B>)
-constexpr auto operator-(const A& a, const B& b) {
+[[nodiscard]] constexpr auto operator-(const A& a, const B& b) {
   detail::check_same_algebra_expr<A, B>();
   return sum_node<true, detail::as_expression_t<A>, detail::as_expression_t<B>>{{}, detail::as_expression(a),
                                                                                 detail::as_expression(b)};
 }
 template <expression A>
-constexpr auto operator-(const A& a) {
+[[nodiscard]] constexpr auto operator-(const A& a) {
   return negate_node<std::remove_cvref_t<A>>{{}, a};
 }
 template <class S, expression A>
   requires scalar<S>
-constexpr auto operator*(const S& s, const A& a) {
+[[nodiscard]] constexpr auto operator*(const S& s, const A& a) {
   return scaled_node<std::remove_cvref_t<A>, S, false>{{}, a, s};
 }
 template <expression A, class S>
   requires scalar<S>
-constexpr auto operator*(const A& a, const S& s) {
+[[nodiscard]] constexpr auto operator*(const A& a, const S& s) {
   return scaled_node<std::remove_cvref_t<A>, S, false>{{}, a, s};
 }
 template <expression A, class S>
   requires scalar<S>
-constexpr auto operator/(const A& a, const S& s) {
+[[nodiscard]] constexpr auto operator/(const A& a, const S& s) {
   return scaled_node<std::remove_cvref_t<A>, S, true>{{}, a, s};
 }
 
 // ---- an expression is usable where a value is ----
 template <expression E>
-constexpr auto to_dense(const E& e) {
+[[nodiscard]] constexpr auto to_dense(const E& e) {
   return to_dense(eval(e));
 }
 template <expression E>
   requires(!value<E>)
-constexpr auto blade_indices() {
+[[nodiscard]] constexpr auto blade_indices() {
   constexpr shape_t s = expr_shape<E>;
   std::array<std::size_t, shape_size(s)> r{};
   for (std::size_t k = 0; k < r.size(); ++k) r[k] = blade_at(s, k);
@@ -290,7 +290,7 @@ constexpr auto blade_indices() {
 }
 template <operand A, operand B>
   requires(expression<A> || expression<B>)
-constexpr bool operator==(const A& a, const B& b) {
+[[nodiscard]] constexpr bool operator==(const A& a, const B& b) {
   return eval(a) == eval(b);
 }
 

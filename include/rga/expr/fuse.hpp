@@ -107,7 +107,7 @@ constexpr void fuse_node_value(T& q, const T* parent, const T& var) {
 }
 // |coef| · node, without a multiply for 1 and 2; the constant |coef| for a term without a node.
 template <class T, long long Coef, bool HasNode>
-constexpr T fuse_term_value(const T* node) {
+[[nodiscard]] constexpr T fuse_term_value(const T* node) {
   static_assert(Coef >= -2147483647 && Coef <= 2147483647,
                 "rga: fuse: a coefficient of the expanded kernel does not fit in an int");
   if constexpr (!HasNode)
@@ -179,7 +179,7 @@ struct expanded_body {
     return total < max_fused_terms ? static_cast<std::size_t>(total) : max_fused_terms;
   }();
 
-  static constexpr trace_result<capacity, groups> trace() {
+  [[nodiscard]] static constexpr trace_result<capacity, groups> trace() {
     constexpr std::array<shape_t, nargs> arg_shapes{S...};
     trace_context ctx(groups);
     for (std::size_t a = 0; a < nargs; ++a) ctx.open_group(shape_size(arg_shapes[a]));
@@ -224,7 +224,7 @@ struct fuse_plan {
   static constexpr std::size_t size = shape_size(shape);
 
   // The last argument that occurs exactly once in every term, or no_linear.
-  static constexpr std::size_t find_linear() {
+  [[nodiscard]] static constexpr std::size_t find_linear() {
     for (std::size_t a = nargs; a-- > 0;) {
       const std::size_t lo = traced.group_begin[a], hi = traced.group_begin[a + 1];
       bool ok = traced.count > 0;
@@ -267,7 +267,7 @@ struct fuse_plan {
       shift = 64 - std::countr_zero(n);
     }
 
-    constexpr std::uint32_t node_of(monomial m) {
+    [[nodiscard]] constexpr std::uint32_t node_of(monomial m) {
       if (m == 0) return no_node;
       monomial* const key = keys.data();
       std::uint32_t* const at = index.data();
@@ -291,7 +291,7 @@ struct fuse_plan {
     std::uint8_t slot = 0;
   };
 
-  static constexpr emitted_tables emit() {
+  [[nodiscard]] static constexpr emitted_tables emit() {
     emitted_tables k{};
     node_builder nodes(k);
     constexpr std::array<shape_t, nargs> arg_shapes{S...};
@@ -391,7 +391,7 @@ struct fuse_plan {
 
   // Variable V of the tables from the tuple of arguments and body leaves (indexed by group).
   template <class T, std::size_t V, class Tuple>
-  static constexpr T variable(const Tuple& args) {
+  [[nodiscard]] static constexpr T variable(const Tuple& args) {
     constexpr fuse_variable var = data.vars[V];
     const auto& x = std::get<var.group>(args);
     using X = std::remove_cvref_t<decltype(x)>;
@@ -439,7 +439,7 @@ struct fuse_plan {
   // Stage 2: the result, Σ ± cell · u_in (or ± cell, without a linear argument) per result slot,
   // in R (the cells' scalar combined with u's).
   template <class R, class Cells, class U, std::size_t... C>
-  static constexpr auto eval_result(const Cells& cells, const U& u, std::index_sequence<C...>) {
+  [[nodiscard]] static constexpr auto eval_result(const Cells& cells, const U& u, std::index_sequence<C...>) {
     std::array<R, size> r;  // every slot is assigned by its first cell
     R* const rp = r.data();
     (void)rp, (void)cells, (void)u;
@@ -457,7 +457,7 @@ struct fuse_plan {
   }
   // u: the linear argument (any value when there is none).
   template <class R, class Cells, class U>
-  static constexpr auto eval_result(const Cells& cells, const U& u) {
+  [[nodiscard]] static constexpr auto eval_result(const Cells& cells, const U& u) {
     return eval_result<R>(cells, u, std::make_index_sequence<n.cells>{});
   }
 };
@@ -478,7 +478,7 @@ struct common_scalar_of_all<A, B, R...> {
 namespace detail {
 // The body is default-constructed to be traced: only a captureless lambda (an empty class) can be.
 template <class F>
-consteval bool check_traceable() {
+[[nodiscard]] consteval bool check_traceable() {
   static_assert(std::is_empty_v<F> && std::is_default_constructible_v<F>,
                 "rga::fuse needs a captureless lambda: its body is traced at compile time");
   return std::is_empty_v<F> && std::is_default_constructible_v<F>;
@@ -490,7 +490,7 @@ struct fused {
   static_assert(detail::check_traceable<F>());
 
   template <value... Args>
-  constexpr auto operator()(const Args&... args) const {
+  [[nodiscard]] constexpr auto operator()(const Args&... args) const {
     static_assert(sizeof...(Args) > 0, "rga::fuse: a fused kernel takes at least one value");
     using Alg = algebra_of<std::tuple_element_t<0, std::tuple<Args...>>>;
     static_assert((std::is_same_v<Alg, algebra_of<Args>> && ...),
@@ -515,14 +515,14 @@ struct fused {
 
 // Traces f once per set of argument shapes; see the header comment.
 template <class F>
-constexpr fused<F> fuse(F) {
+[[nodiscard]] constexpr fused<F> fuse(F) {
   return {};
 }
 
 // The result shape of a fused kernel for the given argument types.
 namespace detail {
 template <class F, class... Args>
-consteval shape_t fused_shape_of() {
+[[nodiscard]] consteval shape_t fused_shape_of() {
   if constexpr (check_traceable<F>())
     return fuse_plan<F, algebra_of<std::tuple_element_t<0, std::tuple<Args...>>>, shape_of<Args>...>::shape;
   else

@@ -31,22 +31,22 @@ inline constexpr std::size_t max_variables = 255;
 
 using monomial = std::uint64_t;
 
-constexpr std::size_t degree_of(monomial m) {
+[[nodiscard]] constexpr std::size_t degree_of(monomial m) {
   return m == 0 ? 0 : 8 - static_cast<std::size_t>(std::countr_zero(m)) / 8;
 }
-constexpr monomial variable_monomial(std::size_t v) { return static_cast<monomial>(v) << 56; }
+[[nodiscard]] constexpr monomial variable_monomial(std::size_t v) { return static_cast<monomial>(v) << 56; }
 // The i-th smallest variable of m (i < degree_of(m)).
-constexpr std::uint8_t variable_at(monomial m, std::size_t i) { return static_cast<std::uint8_t>(m >> (56 - 8 * i)); }
+[[nodiscard]] constexpr std::uint8_t variable_at(monomial m, std::size_t i) { return static_cast<std::uint8_t>(m >> (56 - 8 * i)); }
 // The first n variables of m.
-constexpr monomial monomial_prefix(monomial m, std::size_t n) { return n == 0 ? 0 : m & (~monomial{0} << (64 - 8 * n)); }
+[[nodiscard]] constexpr monomial monomial_prefix(monomial m, std::size_t n) { return n == 0 ? 0 : m & (~monomial{0} << (64 - 8 * n)); }
 // m without its i-th variable.
-constexpr monomial remove_variable(monomial m, std::size_t i) {
+[[nodiscard]] constexpr monomial remove_variable(monomial m, std::size_t i) {
   const monomial below = i + 1 < 8 ? m << (8 * (i + 1)) : 0;
   return monomial_prefix(m, i) | (below >> (8 * i));
 }
 // The product of two monomials whose degrees sum to at most max_degree: y's variables inserted
 // one by one into x's sorted list, each insertion starting where the previous one ended.
-constexpr monomial multiply(monomial x, monomial y) {
+[[nodiscard]] constexpr monomial multiply(monomial x, monomial y) {
   std::size_t k = 0;              // variables of x before the insertion point
   std::size_t d = degree_of(x);   // the degree of x so far
   for (; y != 0; y <<= 8) {
@@ -90,11 +90,11 @@ class buffer {
   buffer& operator=(const buffer&) = delete;
   constexpr ~buffer() { delete[] data_; }
 
-  constexpr T* data() { return data_; }
-  constexpr const T* data() const { return data_; }
-  constexpr std::size_t size() const { return size_; }
-  constexpr T& operator[](std::size_t i) { return data_[i]; }
-  constexpr const T& operator[](std::size_t i) const { return data_[i]; }
+  [[nodiscard]] constexpr T* data() { return data_; }
+  [[nodiscard]] constexpr const T* data() const { return data_; }
+  [[nodiscard]] constexpr std::size_t size() const { return size_; }
+  [[nodiscard]] constexpr T& operator[](std::size_t i) { return data_[i]; }
+  [[nodiscard]] constexpr const T& operator[](std::size_t i) const { return data_[i]; }
 
  private:
   T* data_ = nullptr;
@@ -111,11 +111,11 @@ struct poly_set {
   buffer<poly_term> terms;
   buffer<std::uint32_t> begin;  // blade count + 1 entries
 
-  constexpr std::size_t count(std::size_t b) const { return begin[b + 1] - begin[b]; }
-  constexpr std::size_t blades() const { return begin.size() - 1; }
+  [[nodiscard]] constexpr std::size_t count(std::size_t b) const { return begin[b + 1] - begin[b]; }
+  [[nodiscard]] constexpr std::size_t blades() const { return begin.size() - 1; }
 };
 
-constexpr poly_set empty_poly_set(std::size_t blades) { return {buffer<poly_term>(), buffer<std::uint32_t>(blades + 1)}; }
+[[nodiscard]] constexpr poly_set empty_poly_set(std::size_t blades) { return {buffer<poly_term>(), buffer<std::uint32_t>(blades + 1)}; }
 
 // Sums terms into (blade, monomial) cells; finish() drops zero sums and groups the rest by blade,
 // in the order in which each (blade, monomial) first arrived.
@@ -142,7 +142,7 @@ class term_accumulator {
     }
   }
 
-  constexpr poly_set finish(std::size_t blades) const {
+  [[nodiscard]] constexpr poly_set finish(std::size_t blades) const {
     poly_set p = empty_poly_set(blades);
     const entry* const t = table_.data();
     const std::uint32_t* const order = order_.data();

@@ -35,7 +35,7 @@ namespace detail {
 // evaluation is cheaper (a sandwich is the most used traced kernel).
 struct sandwich_body {
   template <class X, class U>
-  constexpr auto operator()(const X& x, const U& u) const {
+  [[nodiscard]] constexpr auto operator()(const X& x, const U& u) const {
     return x * u * ~x;
   }
 
@@ -56,7 +56,7 @@ struct sandwich_body {
     }();
     static_assert(antireverse_keeps_blades, "rga: the sandwich's direct trace assumes ~x keeps every blade");
 
-    static constexpr trace_result<capacity, groups> trace() {
+    [[nodiscard]] static constexpr trace_result<capacity, groups> trace() {
       // Variables numbered as the expansion numbers them (expand.hpp): X's slots, then u's.
       trace_context ctx(groups);
       const std::size_t x_first = ctx.open_group(nx), u_first = ctx.open_group(nu);
@@ -138,7 +138,7 @@ struct sandwich_operator {
 
   // X ⟇ u ⟇ ~X for one operand of shape SU: the kernel's second stage.
   template <value U>
-  constexpr auto operator()(const U& u) const {
+  [[nodiscard]] constexpr auto operator()(const U& u) const {
     if constexpr (shape_of<U> != SU)
       static_assert(detail::shape_mismatch_report<Alg, SU, shape_of<U>>::value,
                     "rga: sandwich_operator applied to an operand of another shape (the blades in shape_mismatch<...>)");
@@ -147,13 +147,13 @@ struct sandwich_operator {
 };
 
 template <shape_t SU, value X>
-constexpr auto make_sandwich_operator(const X& x) {
+[[nodiscard]] constexpr auto make_sandwich_operator(const X& x) {
   return sandwich_operator<algebra_of<X>, scalar_of<X>, shape_of<X>, SU>(x);
 }
 
 // X ⟇ u ⟇ antireverse(X), holding only the blades that do not cancel.
 template <value X, value U>
-constexpr auto sandwich(const X& x, const U& u) {
+[[nodiscard]] constexpr auto sandwich(const X& x, const U& u) {
   check_same_algebra<X, U>();
   // The cells in the common scalar type, as fuse computes them (a float motor on a double point
   // keeps double cells).

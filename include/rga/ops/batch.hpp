@@ -151,7 +151,7 @@ struct slot_columns {
 };
 
 template <class Named, template <class> class Columns, class T>
-constexpr auto columns_by_slot(const Columns<T>& c) {
+[[nodiscard]] constexpr auto columns_by_slot(const Columns<T>& c) {
   using layout = named_layout<Named>;
   constexpr bool is_line = std::is_same_v<Columns<T>, line_columns<T>>;
   static_assert(layout::n == (is_line ? 6 : 4), "rga: columns of another type");
@@ -275,7 +275,7 @@ RGA_ALWAYS_INLINE void items_step(const M& lanes, const U* in, U* out, std::inde
 // over its four lanes), with C_j the map's column j repeated P times: four in-register shuffles
 // and four multiply-adds per vector of items, no transposition through memory.
 template <class U>
-constexpr bool is_packed_quad() {
+[[nodiscard]] constexpr bool is_packed_quad() {
   using T = scalar_of<U>;
   if constexpr (lane_scalar<T>)
     return shape_size(shape_of<U>) == 4 && sizeof(U) == 4 * sizeof(T) && std::is_trivially_copyable_v<U> &&
@@ -296,7 +296,7 @@ RGA_ALWAYS_INLINE V spread(const V& v, std::index_sequence<L...>) {
 // start 16 bytes past a 64-byte boundary, and with AVX-512 every store then splits a cache line
 // (the float point batch took 0.55 instead of 0.28 ns per point in cache). 0 when no item
 // boundary is aligned (an address that is not a multiple of gcd(sizeof(U), Bytes)).
-constexpr std::size_t gcd_of(std::size_t a, std::size_t b) { return b == 0 ? a : gcd_of(b, a % b); }
+[[nodiscard]] constexpr std::size_t gcd_of(std::size_t a, std::size_t b) { return b == 0 ? a : gcd_of(b, a % b); }
 template <class U, std::size_t Bytes>
 std::size_t items_to_alignment(const U* out, std::size_t n) {
   constexpr std::size_t step = gcd_of(sizeof(U), Bytes);
@@ -360,7 +360,7 @@ void run_quads(const Map& f, const U* in, U* out, std::size_t n) {
 // are interleaved back the same way (shuffles whose lanes all stay put are dropped by the
 // compiler). About N² shuffles per W items instead of N W scalar moves through memory.
 template <class U, std::size_t N = shape_size(shape_of<U>)>
-constexpr bool is_packed() {
+[[nodiscard]] constexpr bool is_packed() {
   using T = scalar_of<U>;
   if constexpr (lane_scalar<T>)
     return sizeof(U) == N * sizeof(T) && std::is_trivially_copyable_v<U> && std::is_standard_layout_v<U>;

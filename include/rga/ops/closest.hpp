@@ -58,7 +58,7 @@ struct closest_pair {
 namespace detail::closest {
 
 template <class T>
-constexpr T max_abs3(const T& a, const T& b, const T& c) {
+[[nodiscard]] constexpr T max_abs3(const T& a, const T& b, const T& c) {
   const T x = math::abs(a), y = math::abs(b), z = math::abs(c);
   const T m = x > y ? x : y;
   return m > z ? m : z;
@@ -66,7 +66,7 @@ constexpr T max_abs3(const T& a, const T& b, const T& c) {
 
 // (8 eps)² for inexact scalars, 0 for exact ones: the squared sine below which lines are parallel.
 template <class T>
-constexpr T parallel_tolerance() {
+[[nodiscard]] constexpr T parallel_tolerance() {
   using L = std::numeric_limits<T>;
   if constexpr (L::is_specialized && !L::is_exact) {
     const T e = T(T(8) * L::epsilon());
@@ -78,7 +78,7 @@ constexpr T parallel_tolerance() {
 
 // l / max|v_i|, checking l has non-zero weight.
 template <class T>
-constexpr line<T> scaled(const line<T>& l) {
+[[nodiscard]] constexpr line<T> scaled(const line<T>& l) {
   const T s = max_abs3(l.vx, l.vy, l.vz);
   expects<precondition::closest_points_needs_nonzero_weight>(!(s == T(0)));
   return line<T>(T(l.vx / s), T(l.vy / s), T(l.vz / s), T(l.mx / s), T(l.my / s), T(l.mz / s));
@@ -86,7 +86,7 @@ constexpr line<T> scaled(const line<T>& l) {
 
 // p / p_w (p_w ≠ 0 by construction).
 template <class T>
-constexpr point<T> at_weight_one(const point<T>& p) {
+[[nodiscard]] constexpr point<T> at_weight_one(const point<T>& p) {
   return point<T>(T(p.x / p.w), T(p.y / p.w), T(p.z / p.w), T(1));
 }
 
@@ -99,7 +99,7 @@ struct analysis {
 };
 
 template <class T>
-constexpr analysis<T> analyze(const line<T>& k0, const line<T>& l0) {
+[[nodiscard]] constexpr analysis<T> analyze(const line<T>& k0, const line<T>& l0) {
   const line<T> k = scaled(k0), l = scaled(l0);
   const point<T> n(T(k.vy * l.vz - k.vz * l.vy), T(k.vz * l.vx - k.vx * l.vz), T(k.vx * l.vy - k.vy * l.vx), T(0));
   const T nn = n.x * n.x + n.y * n.y + n.z * n.z;
@@ -120,14 +120,14 @@ constexpr analysis<T> analyze(const line<T>& k0, const line<T>& l0) {
 // The point on k and the point on l nearest each other, each with weight 1 (see the top of this
 // file for parallel and coincident lines). Precondition: k and l have non-zero weight.
 template <class T>
-constexpr closest_pair<point<T>> closest_points(const line<T>& k, const line<T>& l) {
+[[nodiscard]] constexpr closest_pair<point<T>> closest_points(const line<T>& k, const line<T>& l) {
   return detail::closest::analyze(k, l).points;
 }
 
 // The line meeting k and l at right angles (not unitized; see the top of this file for the
 // choices when they are parallel or coincident). Precondition: k and l have non-zero weight.
 template <class T>
-constexpr line<T> common_perpendicular(const line<T>& k, const line<T>& l) {
+[[nodiscard]] constexpr line<T> common_perpendicular(const line<T>& k, const line<T>& l) {
   const auto a = detail::closest::analyze(k, l);
   const point<T>& p = a.points.on_k;
   const point<T>& q = a.points.on_l;

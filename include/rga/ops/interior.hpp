@@ -18,19 +18,19 @@
 namespace rga {
 
 template <value A, value B>
-constexpr auto bulk_contraction(const A& a, const B& b) {
+[[nodiscard]] constexpr auto bulk_contraction(const A& a, const B& b) {
   return antiwedge(a, bulk_dual(b));
 }
 template <value A, value B>
-constexpr auto weight_contraction(const A& a, const B& b) {
+[[nodiscard]] constexpr auto weight_contraction(const A& a, const B& b) {
   return antiwedge(a, weight_dual(b));
 }
 template <value A, value B>
-constexpr auto bulk_expansion(const A& a, const B& b) {
+[[nodiscard]] constexpr auto bulk_expansion(const A& a, const B& b) {
   return wedge(a, bulk_dual(b));
 }
 template <value A, value B>
-constexpr auto weight_expansion(const A& a, const B& b) {
+[[nodiscard]] constexpr auto weight_expansion(const A& a, const B& b) {
   return wedge(a, weight_dual(b));
 }
 

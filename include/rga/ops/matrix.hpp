@@ -65,14 +65,14 @@ namespace detail::matrix {
 
 // A ± B of the motor numbers (v, vw, m, mw); Flip negates the first three columns (flectors).
 template <bool Negate, class T>
-constexpr T negate_if(const T& x) {
+[[nodiscard]] constexpr T negate_if(const T& x) {
   if constexpr (Negate)
     return T(-x);
   else
     return x;
 }
 template <bool Inverse, bool Flip, class T>
-constexpr matrix4<T> motor_matrix(T vx, T vy, T vz, T vw, T mx, T my, T mz, T mw) {
+[[nodiscard]] constexpr matrix4<T> motor_matrix(T vx, T vy, T vz, T vw, T mx, T my, T mz, T mw) {
   const T two(2), zero(0);
   const T xx = vx * vx, yy = vy * vy, zz = vz * vz, ww = vw * vw;
   // A's off-diagonal entries, B's (antisymmetric) ones: B[1][0] = bz, B[0][2] = by, B[2][1] = bx.
@@ -100,7 +100,7 @@ struct quaternion_translation {
 
 // Shepperd's method on R = m[0..2][0..2] / m[3][3] (columns negated when Flip), then m from t.
 template <bool Flip, class Reason, class T>
-constexpr quaternion_translation<T> from_matrix(const matrix4<T>& mat) {
+[[nodiscard]] constexpr quaternion_translation<T> from_matrix(const matrix4<T>& mat) {
   const T s = mat[3][3];
   expects<precondition::matrix_needs_nonzero_corner>(!(s == T(0)));
   const T f = Flip ? T(-1) : T(1);
@@ -162,20 +162,20 @@ constexpr quaternion_translation<T> from_matrix(const matrix4<T>& mat) {
 
 // The matrix of the point map p ↦ X ⟇ p ⟇ X̰ (for a unitized X: [R t; 0 0 0 1], det ±1).
 template <class T>
-constexpr matrix4<T> to_matrix(const motor<T>& q) {
+[[nodiscard]] constexpr matrix4<T> to_matrix(const motor<T>& q) {
   return detail::matrix::motor_matrix<false, false>(q.vx, q.vy, q.vz, q.vw, q.mx, q.my, q.mz, q.mw);
 }
 template <class T>
-constexpr matrix4<T> to_matrix(const flector<T>& f) {
+[[nodiscard]] constexpr matrix4<T> to_matrix(const flector<T>& f) {
   return detail::matrix::motor_matrix<false, true>(f.gx, f.gy, f.gz, f.pw, f.px, f.py, f.pz, f.gw);
 }
 // to_matrix(X̰): for a unitized X the inverse of to_matrix(X) (A − B for a motor).
 template <class T>
-constexpr matrix4<T> to_inverse_matrix(const motor<T>& q) {
+[[nodiscard]] constexpr matrix4<T> to_inverse_matrix(const motor<T>& q) {
   return detail::matrix::motor_matrix<true, false>(q.vx, q.vy, q.vz, q.vw, q.mx, q.my, q.mz, q.mw);
 }
 template <class T>
-constexpr matrix4<T> to_inverse_matrix(const flector<T>& f) {
+[[nodiscard]] constexpr matrix4<T> to_inverse_matrix(const flector<T>& f) {
   // X̰ = (−pxyz, −pw, gxyz, gw): Q_{X̰} = (gxyz, −pw, −pxyz, gw).
   return detail::matrix::motor_matrix<false, true>(f.gx, f.gy, f.gz, T(-f.pw), T(-f.px), T(-f.py), T(-f.pz), f.gw);
 }
@@ -183,7 +183,7 @@ constexpr matrix4<T> to_inverse_matrix(const flector<T>& f) {
 // The unit motor of a rotation-and-translation matrix [R t; 0 0 0 s] (s ≠ 0, det R > 0), robust
 // for every rotation, half turns and rounding noise included; vw ≥ 0.
 template <class T>
-constexpr motor<T> motor_from_matrix(const matrix4<T>& m) {
+[[nodiscard]] constexpr motor<T> motor_from_matrix(const matrix4<T>& m) {
   const auto q =
       detail::matrix::from_matrix<false, precondition::motor_from_matrix_needs_positive_determinant>(m);
   return motor<T>(q.vx, q.vy, q.vz, q.vw, q.mx, q.my, q.mz, q.mw);
@@ -191,7 +191,7 @@ constexpr motor<T> motor_from_matrix(const matrix4<T>& m) {
 // The unit flector of an improper rigid matrix (det R < 0): F = Q_F ⟇ e4 with Q_F the motor of
 // the matrix with its first three columns negated; pw ≥ 0.
 template <class T>
-constexpr flector<T> flector_from_matrix(const matrix4<T>& m) {
+[[nodiscard]] constexpr flector<T> flector_from_matrix(const matrix4<T>& m) {
   const auto q =
       detail::matrix::from_matrix<true, precondition::flector_from_matrix_needs_negative_determinant>(m);
   return flector<T>(q.mx, q.my, q.mz, q.vw, q.vx, q.vy, q.vz, q.mw);
@@ -208,7 +208,7 @@ struct exomorphism_map {
   std::array<std::array<T, size>, size> matrix{};
 
   template <value U>
-  constexpr auto operator()(const U& u) const {
+  [[nodiscard]] constexpr auto operator()(const U& u) const {
     static_assert(std::is_same_v<algebra_of<U>, Alg>, "rga: the exomorphism belongs to another algebra");
     using R = common_scalar_t<T, scalar_of<U>>;
     constexpr shape_t in = shape_of<U>;
@@ -238,7 +238,7 @@ struct exomorphism_map {
 // wedge table. So E(a ∧ b) = E(a) ∧ E(b); the blocks are the compound matrices C0 … Cn of m.
 // For rigid3 (the default) m is 4×4 on (x, y, z, w) = (e1, e2, e3, e4).
 template <algebra_descriptor Alg = rigid3, class T>
-constexpr exomorphism_map<Alg, T> exomorphism(const std::array<std::array<T, Alg::dim>, Alg::dim>& m) {
+[[nodiscard]] constexpr exomorphism_map<Alg, T> exomorphism(const std::array<std::array<T, Alg::dim>, Alg::dim>& m) {
   constexpr std::size_t N = blade_count<Alg>;
   constexpr auto& wedge_table = ops::wedge::template table<Alg>;
   exomorphism_map<Alg, T> e{};
@@ -275,13 +275,13 @@ constexpr exomorphism_map<Alg, T> exomorphism(const std::array<std::array<T, Alg
 // The metric exomorphism G (the exomorphism of diag(metric): bulk(u) = G u) and the antimetric
 // 𝔾 (weight(u) = 𝔾 u = left_complement(G right_complement(u))), diagonal, from core/tables.hpp.
 template <algebra_descriptor Alg = rigid3, class T = int>
-constexpr exomorphism_map<Alg, T> metric_exomorphism() {
+[[nodiscard]] constexpr exomorphism_map<Alg, T> metric_exomorphism() {
   exomorphism_map<Alg, T> e{};
   for (std::size_t i = 0; i < blade_count<Alg>; ++i) e.matrix[i][i] = T(ops::bulk::template table<Alg>[i].coef);
   return e;
 }
 template <algebra_descriptor Alg = rigid3, class T = int>
-constexpr exomorphism_map<Alg, T> antimetric_exomorphism() {
+[[nodiscard]] constexpr exomorphism_map<Alg, T> antimetric_exomorphism() {
   exomorphism_map<Alg, T> e{};
   for (std::size_t i = 0; i < blade_count<Alg>; ++i) e.matrix[i][i] = T(ops::weight::template table<Alg>[i].coef);
   return e;

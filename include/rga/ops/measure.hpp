@@ -49,7 +49,7 @@ namespace rga {
 namespace detail {
 // The highest grade among the blades of a shape (-1 for the empty shape).
 template <algebra_descriptor Alg>
-constexpr int top_grade(shape_t s) {
+[[nodiscard]] constexpr int top_grade(shape_t s) {
   int g = -1;
   for (std::size_t b = 0; b < blade_count<Alg>; ++b)
     if (has_blade(s, b) && grade<Alg>(b) > g) g = grade<Alg>(b);
@@ -59,14 +59,14 @@ constexpr int top_grade(shape_t s) {
 // ‖x‖● and ‖x‖○ in the scalar type T: the plain roots of the squares (Scaled = false: the fast
 // path, as before) or at every scale (core/scaling.hpp).
 template <bool Scaled, class T, value X>
-constexpr T bulk_of(const X& x) {
+[[nodiscard]] constexpr T bulk_of(const X& x) {
   if constexpr (Scaled)
     return T(bulk_root(x));
   else
     return T(math::sqrt(T(bulk_norm_squared(x))));
 }
 template <bool Scaled, class T, value X>
-constexpr T weight_of(const X& x) {
+[[nodiscard]] constexpr T weight_of(const X& x) {
   if constexpr (Scaled)
     return T(weight_root(x));
   else
@@ -75,14 +75,14 @@ constexpr T weight_of(const X& x) {
 
 // magnitude{ ‖att(a ∧ b)‖●, ‖a ∧ att(b)‖○ } in the scalar type T.
 template <bool Scaled, class T, value A, value B>
-constexpr auto distance_formula(const A& a, const B& b) {
+[[nodiscard]] constexpr auto distance_formula(const A& a, const B& b) {
   return magnitude_value<algebra_of<A>>(bulk_of<Scaled, T>(attitude(wedge(a, b))),
                                         weight_of<Scaled, T>(wedge(a, attitude(b))));
 }
 
 // The numerator of the angle: a ∨ b☆ itself when it is scalar-shaped (signed), else its bulk norm.
 template <bool Scaled, class T, value A, value B>
-constexpr T angle_numerator(const A& a, const B& b) {
+[[nodiscard]] constexpr T angle_numerator(const A& a, const B& b) {
   using Alg = algebra_of<A>;
   const auto c = weight_contraction(a, b);
   constexpr shape_t s = shape_of<decltype(c)>;
@@ -93,7 +93,7 @@ constexpr T angle_numerator(const A& a, const B& b) {
 }
 
 template <bool Scaled, class T, value A, value B>
-constexpr auto distance_of(const A& a, const B& b) {
+[[nodiscard]] constexpr auto distance_of(const A& a, const B& b) {
   using Alg = algebra_of<A>;
   const auto m = detail::distance_formula<Scaled, T>(a, b);
   if (!(detail::antiscalar_coefficient(m) == T(0))) return m;
@@ -108,7 +108,7 @@ constexpr auto distance_of(const A& a, const B& b) {
 }
 
 template <bool Scaled, class T, value A, value B>
-constexpr auto angle_of(const A& a, const B& b) {
+[[nodiscard]] constexpr auto angle_of(const A& a, const B& b) {
   using Alg = algebra_of<A>;
   const T w = weight_of<Scaled, T>(a) * weight_of<Scaled, T>(b);
   // a ∨ b☆ is identically zero for some pairs (a line and a plane): then b ∨ a☆.
@@ -128,14 +128,14 @@ constexpr auto angle_of(const A& a, const B& b) {
 // norms, and the magnitude is multiplied back by 2^(ea + eb) when both parts stay finite and
 // normal (else it is returned at that scale: the same value()).
 template <class T, class M, value A, value B>
-constexpr bool magnitude_trusted(const M& m, const A& a, const B& b) {
+[[nodiscard]] constexpr bool magnitude_trusted(const M& m, const A& a, const B& b) {
   const T s = math::abs(T(scalar_coefficient(m))), w = math::abs(T(antiscalar_coefficient(m)));
   if (roots_in_range(s) && roots_in_range(w)) return true;
   if (!((roots_in_range(s) || s == T(0)) && (roots_in_range(w) || w == T(0)))) return false;
   return components_moderate(a) && components_moderate(b);
 }
 template <class T, class M>
-constexpr M rescaled_magnitude(const M& m, long k) {
+[[nodiscard]] constexpr M rescaled_magnitude(const M& m, long k) {
   const T s0 = T(scalar_coefficient(m)), w0 = T(antiscalar_coefficient(m));
   const T s = times_pow2(s0, k), w = times_pow2(w0, k);
   const auto kept = [](const T& before, const T& after) {  // 0 stays 0, else a normal number
@@ -146,7 +146,7 @@ constexpr M rescaled_magnitude(const M& m, long k) {
   return m;
 }
 template <class T, value A, value B, class F>
-constexpr auto at_unit_weights(const A& a, const B& b, F formula) {
+[[nodiscard]] constexpr auto at_unit_weights(const A& a, const B& b, F formula) {
   const long ea = weight_exponent(a), eb = weight_exponent(b);
   const auto m = formula(times_pow2_each(a, -ea), times_pow2_each(b, -eb));
   return rescaled_magnitude<T>(m, ea + eb);
@@ -155,7 +155,7 @@ constexpr auto at_unit_weights(const A& a, const B& b, F formula) {
 
 // The distance at every scale of a and b: distance((1e200, 1e200, 1e200, 1e200), origin) is √3.
 template <value A, value B>
-constexpr auto distance(const A& a, const B& b) {
+[[nodiscard]] constexpr auto distance(const A& a, const B& b) {
   check_same_algebra<A, B>();
   using T = common_scalar_t<scalar_of<A>, scalar_of<B>>;
   if constexpr (detail::scaled_norms<T>) {
@@ -173,7 +173,7 @@ constexpr auto distance(const A& a, const B& b) {
 // The angle at every scale of a and b (the cosine of lines of weights 1e-300 and 1e300 is that of
 // the unit lines).
 template <value A, value B>
-constexpr auto angle(const A& a, const B& b) {
+[[nodiscard]] constexpr auto angle(const A& a, const B& b) {
   check_same_algebra<A, B>();
   using T = common_scalar_t<scalar_of<A>, scalar_of<B>>;
   if constexpr (detail::scaled_norms<T>) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <limits>
+#include <type_traits>
 
 #include "../core/arithmetic.hpp"
 #include "../core/math.hpp"
@@ -14,23 +15,23 @@ namespace rga {
 
 namespace detail {
 template <value A>
-constexpr auto scalar_coefficient(const A& a) {
+[[nodiscard]] constexpr auto scalar_coefficient(const A& a) {
   return coefficient<scalar_index<algebra_of<A>>>(a);
 }
 template <value A>
-constexpr auto antiscalar_coefficient(const A& a) {
+[[nodiscard]] constexpr auto antiscalar_coefficient(const A& a) {
   return coefficient<antiscalar_index<algebra_of<A>>>(a);
 }
 template <class Alg, class T>
-constexpr auto scalar_value(const T& s) {
+[[nodiscard]] constexpr auto scalar_value(const T& s) {
   return make_result<Alg, T, shape_t{1} << scalar_index<Alg>>(std::array<T, 1>{s});
 }
 template <class Alg, class T>
-constexpr auto antiscalar_value(const T& s) {
+[[nodiscard]] constexpr auto antiscalar_value(const T& s) {
   return make_result<Alg, T, shape_t{1} << antiscalar_index<Alg>>(std::array<T, 1>{s});
 }
 template <class Alg, class T>
-constexpr auto magnitude_value(const T& bulk, const T& weight) {
+[[nodiscard]] constexpr auto magnitude_value(const T& bulk, const T& weight) {
   return make_result<Alg, T, (shape_t{1} << scalar_index<Alg>) | (shape_t{1} << antiscalar_index<Alg>)>(
       std::array<T, 2>{bulk, weight});
 }
@@ -40,11 +41,11 @@ constexpr auto magnitude_value(const T& bulk, const T& weight) {
 // point they over- and underflow as sums of squares do: right for components of magnitude in
 // about [√(min/ε), √(max/16)] (double: 1e-146 .. 3e153, float: 3e-16 .. 4.6e18).
 template <value A>
-constexpr scalar_of<A> bulk_norm_squared(const A& a) {
+[[nodiscard]] constexpr scalar_of<A> bulk_norm_squared(const A& a) {
   return detail::scalar_coefficient(dot(a, a));
 }
 template <value A>
-constexpr scalar_of<A> weight_norm_squared(const A& a) {
+[[nodiscard]] constexpr scalar_of<A> weight_norm_squared(const A& a) {
   return detail::antiscalar_coefficient(antidot(a, a));
 }
 
@@ -52,17 +53,17 @@ constexpr scalar_of<A> weight_norm_squared(const A& a) {
 // of its safe range, so the result is right over the whole finite range of the components (∞ only
 // when the norm itself exceeds max; NaN in, NaN out).
 template <value A>
-constexpr auto bulk_norm(const A& a) {
+[[nodiscard]] constexpr auto bulk_norm(const A& a) {
   return detail::scalar_value<algebra_of<A>>(detail::bulk_root(a));
 }
 template <value A>
-constexpr auto weight_norm(const A& a) {
+[[nodiscard]] constexpr auto weight_norm(const A& a) {
   return detail::antiscalar_value<algebra_of<A>>(detail::weight_root(a));
 }
 // magnitude{ bulk norm, weight norm }: its value() is the distance of a from the origin for a
 // point, line or plane.
 template <value A>
-constexpr auto geometric_norm(const A& a) {
+[[nodiscard]] constexpr auto geometric_norm(const A& a) {
   return detail::magnitude_value<algebra_of<A>>(detail::bulk_root(a), detail::weight_root(a));
 }
 
@@ -70,7 +71,7 @@ constexpr auto geometric_norm(const A& a) {
 // the same line at scale 1). Precondition: a has non-zero weight (not a point at infinity, not
 // the horizon). Components that are ±∞ give NaN; NaN in, NaN out.
 template <value A>
-constexpr auto unitize(const A& a) {
+[[nodiscard]] constexpr auto unitize(const A& a) {
   return detail::unitized_by_weight<precondition::unitize_needs_nonzero_weight>(a);
 }
 
@@ -88,7 +89,7 @@ struct euclidean_needs_nonzero_weight {
 namespace detail {
 // The vectors (grade 1) of Alg: the shape of a point.
 template <class Alg>
-constexpr shape_t vector_shape() {
+[[nodiscard]] constexpr shape_t vector_shape() {
   shape_t s = 0;
   for (std::size_t i = 0; i < blade_count<Alg>; ++i)
     if (grade<Alg>(i) == 1) s |= shape_t{1} << i;
@@ -97,7 +98,7 @@ constexpr shape_t vector_shape() {
 // The basis index of the projective vector (metric 0): a point's weight; blade_count if the
 // metric has no zero or more than one (no rigid algebra: euclidean refuses it).
 template <class Alg>
-constexpr std::size_t projective_vector() {
+[[nodiscard]] constexpr std::size_t projective_vector() {
   std::size_t found = blade_count<Alg>, zeros = 0;
   for (std::size_t v = 0; v < Alg::dim; ++v)
     if (Alg::metric[v] == 0) {
@@ -112,7 +113,7 @@ constexpr std::size_t projective_vector() {
 // result is the algebra's point type. Takes any value or expression whose shape is a point's
 // (or part of one that holds the weight blade). Precondition: w != 0 (not a point at infinity).
 template <operand P>
-constexpr auto euclidean(const P& p) {
+[[nodiscard]] constexpr auto euclidean(const P& p) {
   if constexpr (expression<P>) {
     return euclidean(eval_keep<~shape_t{0}>(p));
   } else {
@@ -128,6 +129,9 @@ constexpr auto euclidean(const P& p) {
     static_assert(has_blade(shape_of<P>, wi),
                   "rga::euclidean: this shape has no weight blade (e4 in 3D, e3 in 2D): it is always a point at "
                   "infinity, which has no euclidean position");
+    static_assert(!std::is_integral_v<T>,
+                  "rga::euclidean divides by the weight: an integer scalar would truncate x/w; convert the point "
+                  "with rga::value_cast to a floating-point or rational scalar first");
     const T w = coefficient<wi>(p);
     expects<precondition::euclidean_needs_nonzero_weight>(!(w == T(0)));
     const auto d = to_dense(p);

@@ -29,28 +29,28 @@ inline constexpr auto horizon_blade = horizon_sign<A> * basis_blade<A, horizon_i
 }  // namespace detail
 
 template <value A, value B>
-constexpr auto project(const A& a, const B& b) {
+[[nodiscard]] constexpr auto project(const A& a, const B& b) {
   return antiwedge(b, wedge(a, weight_dual(b)));
 }
 template <value A, value B>
-constexpr auto antiproject(const A& a, const B& b) {
+[[nodiscard]] constexpr auto antiproject(const A& a, const B& b) {
   return wedge(b, antiwedge(a, weight_dual(b)));
 }
 template <value A, value B>
-constexpr auto central_project(const A& a, const B& b) {
+[[nodiscard]] constexpr auto central_project(const A& a, const B& b) {
   return antiwedge(b, wedge(a, bulk_dual(b)));
 }
 template <value A, value B>
-constexpr auto central_antiproject(const A& a, const B& b) {
+[[nodiscard]] constexpr auto central_antiproject(const A& a, const B& b) {
   return wedge(b, antiwedge(a, bulk_dual(b)));
 }
 
 template <value A>
-constexpr auto support(const A& a) {
+[[nodiscard]] constexpr auto support(const A& a) {
   return antiwedge(a, wedge(detail::origin_blade<algebra_of<A>>, weight_dual(a)));
 }
 template <value A>
-constexpr auto antisupport(const A& a) {
+[[nodiscard]] constexpr auto antisupport(const A& a) {
   return wedge(a, antiwedge(detail::horizon_blade<algebra_of<A>>, bulk_dual(a)));
 }
 

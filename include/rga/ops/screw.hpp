@@ -114,7 +114,7 @@ using motion::vec3;
 
 // |(x, y, z)| scaled by the largest component: no overflow or underflow in the squares.
 template <class T>
-constexpr T norm3(const vec3<T>& a) {
+[[nodiscard]] constexpr T norm3(const vec3<T>& a) {
   const T ax = math::abs(a.x), ay = math::abs(a.y), az = math::abs(a.z);
   T big = ax > ay ? ax : ay;
   big = big > az ? big : az;
@@ -124,14 +124,14 @@ constexpr T norm3(const vec3<T>& a) {
 }
 
 template <class T>
-constexpr vec3<T> divided(const vec3<T>& a, const T& s) {
+[[nodiscard]] constexpr vec3<T> divided(const vec3<T>& a, const T& s) {
   return {T(a.x / s), T(a.y / s), T(a.z / s)};
 }
 
 // The parts of Q / ‖Q‖○, negated when its vw is negative (Principal): the representative of the
 // motion with vw ≥ 0.
 template <bool Principal, class T>
-constexpr motion::rigid_parts<T> unit_parts(const motor<T>& q) {
+[[nodiscard]] constexpr motion::rigid_parts<T> unit_parts(const motor<T>& q) {
   const T w2 = q.vx * q.vx + q.vy * q.vy + q.vz * q.vz + q.vw * q.vw;
   if constexpr (rga::detail::scaled_norms<T>) {
     if (!rga::detail::squares_in_range(w2)) {  // a weight of extreme scale (core/scaling.hpp)
@@ -151,7 +151,7 @@ constexpr motion::rigid_parts<T> unit_parts(const motor<T>& q) {
 // screw_parameters, interpolate): v·m + vw mw = 0 within core/tolerance.hpp's tolerance relative
 // to the bulk (checked where preconditions are, as transform's unit check).
 template <bool Principal, class T>
-constexpr motion::rigid_parts<T> constrained_parts(const motor<T>& q) {
+[[nodiscard]] constexpr motion::rigid_parts<T> constrained_parts(const motor<T>& q) {
   const motion::rigid_parts<T> u = unit_parts<Principal>(q);
   if constexpr (detail::unit_checked<T>)
     if (detail::unit_check_active<T>()) {
@@ -177,7 +177,7 @@ struct screw_numbers {
   T delta;
 };
 template <class T>
-constexpr screw_numbers<T> numbers(const motion::rigid_parts<T>& u, const T& s) {
+[[nodiscard]] constexpr screw_numbers<T> numbers(const motion::rigid_parts<T>& u, const T& s) {
   const vec3<T> n = divided(u.v, s);
   const T p = dot(n, u.m);
   return {math::atan2(s, u.vw), s, n, u.m - p * n, T(u.vw * p - s * u.mw)};
@@ -185,7 +185,7 @@ constexpr screw_numbers<T> numbers(const motion::rigid_parts<T>& u, const T& s) 
 
 // (𝟙 + Q) ⟇ z^(−1/2) for unit parts with 1 + vw > 0: the root R with R ⟇ R = Q, vw' > 0.
 template <class T>
-constexpr motor<T> root(const motion::rigid_parts<T>& u) {
+[[nodiscard]] constexpr motor<T> root(const motion::rigid_parts<T>& u) {
   const T one_vw = T(T(1) + u.vw);
   if (u.mw == T(0)) {
     // Simple form (pure rotation or translation): (Q + 𝟙) / ‖Q + 𝟙‖○.
@@ -209,7 +209,7 @@ constexpr motor<T> root(const motion::rigid_parts<T>& u) {
 // φ = |Bv|, â = (Bv, Bm − δ v̂)/φ, δ = v̂·Bm. A B at infinity (Bv = 0) gives 𝟙 + Bm, the translation
 // by 2 Bm; the zero line gives the identity.
 template <class T>
-constexpr motor<T> exp(const line<T>& b) {
+[[nodiscard]] constexpr motor<T> exp(const line<T>& b) {
   using namespace detail::screw;
   const vec3<T> bv{b.vx, b.vy, b.vz}, bm{b.mx, b.my, b.mz};
   const T phi = norm3(bv);
@@ -226,7 +226,7 @@ constexpr motor<T> exp(const line<T>& b) {
 namespace detail::screw {
 // log of unit parts (log below; interpolate, whose inputs were checked already).
 template <class T>
-constexpr line<T> log_of_parts(const motion::rigid_parts<T>& u) {
+[[nodiscard]] constexpr line<T> log_of_parts(const motion::rigid_parts<T>& u) {
   const T s = norm3(u.v);
   if (s == T(0)) return line<T>(T(0), T(0), T(0), u.m.x, u.m.y, u.m.z);
   const auto k = numbers(u, s);
@@ -242,7 +242,7 @@ constexpr line<T> log_of_parts(const motion::rigid_parts<T>& u) {
 // Q decides the axis direction, and exp(log(Q)) = Q. Preconditions: Q has non-zero weight, and
 // satisfies its constraint (as every product of constructors does; screw_needs_constrained_motor).
 template <class T>
-constexpr line<T> log(const motor<T>& q) {
+[[nodiscard]] constexpr line<T> log(const motor<T>& q) {
   return detail::screw::log_of_parts(detail::screw::constrained_parts<true>(q));
 }
 
@@ -251,7 +251,7 @@ constexpr line<T> log(const motor<T>& q) {
 // displacement = 2δ signed along v̂. Preconditions: Q has non-zero weight and satisfies its
 // constraint (screw_needs_constrained_motor).
 template <class T>
-constexpr screw_params<T> screw_parameters(const motor<T>& q) {
+[[nodiscard]] constexpr screw_params<T> screw_parameters(const motor<T>& q) {
   using namespace detail::screw;
   const auto u = constrained_parts<true>(q);
   const T s = norm3(u.v);
@@ -272,7 +272,7 @@ constexpr screw_params<T> screw_parameters(const motor<T>& q) {
 // the top of this file). √𝟙 = √(−𝟙) = 𝟙; a half turn gives the quarter turn about its v.
 // Preconditions: Q has non-zero weight and satisfies its constraint (screw_needs_constrained_motor).
 template <class T>
-constexpr motor<T> sqrt(const motor<T>& q) {
+[[nodiscard]] constexpr motor<T> sqrt(const motor<T>& q) {
   return detail::screw::root(detail::screw::constrained_parts<true>(q));
 }
 
@@ -283,7 +283,7 @@ constexpr motor<T> sqrt(const motor<T>& q) {
 // v1·v2 + vw1 vw2 < 0). Preconditions: Q1 and Q2 have non-zero weight and satisfy their
 // constraints (screw_needs_constrained_motor).
 template <class T>
-constexpr motor<T> interpolate(const motor<T>& q1, const motor<T>& q2, std::type_identity_t<T> t) {
+[[nodiscard]] constexpr motor<T> interpolate(const motor<T>& q1, const motor<T>& q2, std::type_identity_t<T> t) {
   using namespace detail::screw;
   const auto a = constrained_parts<false>(q1), b = constrained_parts<false>(q2);
   const motor<T> qa(a.v.x, a.v.y, a.v.z, a.vw, a.m.x, a.m.y, a.m.z, a.mw);
@@ -299,7 +299,7 @@ constexpr motor<T> interpolate(const motor<T>& q1, const motor<T>& q2, std::type
 // interpolate at t = 0 and t = 1, sign included). Precondition: non-zero weights, and for t outside
 // [0, 1] a non-zero weight of the blend.
 template <class T>
-constexpr motor<T> blend(const motor<T>& q1, const motor<T>& q2, std::type_identity_t<T> t) {
+[[nodiscard]] constexpr motor<T> blend(const motor<T>& q1, const motor<T>& q2, std::type_identity_t<T> t) {
   using namespace detail::screw;
   const auto a = unit_parts<false>(q1), b = unit_parts<false>(q2);
   const T side = dot(a.v, b.v) + a.vw * b.vw;
@@ -318,7 +318,7 @@ constexpr motor<T> blend(const motor<T>& q1, const motor<T>& q2, std::type_ident
 // the identity. Preconditions: both lines have non-zero weight and their directions are not
 // opposite (cos α > −1).
 template <class T>
-constexpr motor<T> line_to_line(const line<T>& k, const line<T>& l) {
+[[nodiscard]] constexpr motor<T> line_to_line(const line<T>& k, const line<T>& l) {
   const line<T> kh = detail::unitized_by_weight<precondition::line_to_line_needs_nonzero_weight>(k);
   const line<T> lh = detail::unitized_by_weight<precondition::line_to_line_needs_nonzero_weight>(l);
   const motor<T> q = geometric_antiproduct(lh, antireverse(kh));
@@ -331,21 +331,21 @@ constexpr motor<T> line_to_line(const line<T>& k, const line<T>& l) {
 // Preconditions: those of the single-type overloads above.
 template <class A, class B>
   requires(!std::is_same_v<A, B>)
-constexpr motor<common_scalar_t<A, B>> interpolate(const motor<A>& q1, const motor<B>& q2,
+[[nodiscard]] constexpr motor<common_scalar_t<A, B>> interpolate(const motor<A>& q1, const motor<B>& q2,
                                                    std::type_identity_t<common_scalar_t<A, B>> t) {
   using T = common_scalar_t<A, B>;
   return interpolate<T>(motor<T>(q1), motor<T>(q2), t);
 }
 template <class A, class B>
   requires(!std::is_same_v<A, B>)
-constexpr motor<common_scalar_t<A, B>> blend(const motor<A>& q1, const motor<B>& q2,
+[[nodiscard]] constexpr motor<common_scalar_t<A, B>> blend(const motor<A>& q1, const motor<B>& q2,
                                              std::type_identity_t<common_scalar_t<A, B>> t) {
   using T = common_scalar_t<A, B>;
   return blend<T>(motor<T>(q1), motor<T>(q2), t);
 }
 template <class A, class B>
   requires(!std::is_same_v<A, B>)
-constexpr motor<common_scalar_t<A, B>> line_to_line(const line<A>& k, const line<B>& l) {
+[[nodiscard]] constexpr motor<common_scalar_t<A, B>> line_to_line(const line<A>& k, const line<B>& l) {
   using T = common_scalar_t<A, B>;
   return line_to_line<T>(line<T>(k), line<T>(l));
 }

@@ -92,23 +92,23 @@ struct vec3 {
   T x, y, z;
 };
 template <class T>
-RGA_ALWAYS_INLINE constexpr vec3<T> cross(const vec3<T>& a, const vec3<T>& b) {
+[[nodiscard]] RGA_ALWAYS_INLINE constexpr vec3<T> cross(const vec3<T>& a, const vec3<T>& b) {
   return {T(a.y * b.z - a.z * b.y), T(a.z * b.x - a.x * b.z), T(a.x * b.y - a.y * b.x)};
 }
 template <class T>
-RGA_ALWAYS_INLINE constexpr T dot(const vec3<T>& a, const vec3<T>& b) {
+[[nodiscard]] RGA_ALWAYS_INLINE constexpr T dot(const vec3<T>& a, const vec3<T>& b) {
   return T(a.x * b.x + a.y * b.y + a.z * b.z);
 }
 template <class T>
-RGA_ALWAYS_INLINE constexpr vec3<T> operator+(const vec3<T>& a, const vec3<T>& b) {
+[[nodiscard]] RGA_ALWAYS_INLINE constexpr vec3<T> operator+(const vec3<T>& a, const vec3<T>& b) {
   return {T(a.x + b.x), T(a.y + b.y), T(a.z + b.z)};
 }
 template <class T>
-RGA_ALWAYS_INLINE constexpr vec3<T> operator-(const vec3<T>& a, const vec3<T>& b) {
+[[nodiscard]] RGA_ALWAYS_INLINE constexpr vec3<T> operator-(const vec3<T>& a, const vec3<T>& b) {
   return {T(a.x - b.x), T(a.y - b.y), T(a.z - b.z)};
 }
 template <class T>
-RGA_ALWAYS_INLINE constexpr vec3<T> operator*(const T& s, const vec3<T>& a) {
+[[nodiscard]] RGA_ALWAYS_INLINE constexpr vec3<T> operator*(const T& s, const vec3<T>& a) {
   return {T(s * a.x), T(s * a.y), T(s * a.z)};
 }
 
@@ -121,24 +121,24 @@ struct rigid_parts {
   T mw;
 };
 template <class T, class A>
-RGA_ALWAYS_INLINE constexpr rigid_parts<T> parts(const motor<A>& q) {
+[[nodiscard]] RGA_ALWAYS_INLINE constexpr rigid_parts<T> parts(const motor<A>& q) {
   return {{T(q.vx), T(q.vy), T(q.vz)}, T(q.vw), {T(q.mx), T(q.my), T(q.mz)}, T(q.mw)};
 }
 template <class T, class A>
-RGA_ALWAYS_INLINE constexpr rigid_parts<T> parts(const flector<A>& f) {
+[[nodiscard]] RGA_ALWAYS_INLINE constexpr rigid_parts<T> parts(const flector<A>& f) {
   return {{T(f.gx), T(f.gy), T(f.gz)}, T(f.pw), {T(f.px), T(f.py), T(f.pz)}, T(f.gw)};
 }
 
 // Q on a point (x, w), and the flector form (J folded in: x -> -x).
 template <class T>
-RGA_ALWAYS_INLINE constexpr point<T> point_motor(const rigid_parts<T>& q, const vec3<T>& x, const T& w) {
+[[nodiscard]] RGA_ALWAYS_INLINE constexpr point<T> point_motor(const rigid_parts<T>& q, const vec3<T>& x, const T& w) {
   const T two(2);
   const vec3<T> a = cross(q.v, x) + w * q.m;
   const vec3<T> e = q.vw * a + cross(q.v, a) - T(q.mw * w) * q.v;
   return point<T>(T(x.x + two * e.x), T(x.y + two * e.y), T(x.z + two * e.z), w);
 }
 template <class T>
-RGA_ALWAYS_INLINE constexpr point<T> point_flector(const rigid_parts<T>& q, const vec3<T>& x, const T& w) {
+[[nodiscard]] RGA_ALWAYS_INLINE constexpr point<T> point_flector(const rigid_parts<T>& q, const vec3<T>& x, const T& w) {
   const T two(2);
   const vec3<T> a = cross(x, q.v) + w * q.m;
   const vec3<T> e = q.vw * a + cross(q.v, a) - T(q.mw * w) * q.v;
@@ -147,7 +147,7 @@ RGA_ALWAYS_INLINE constexpr point<T> point_flector(const rigid_parts<T>& q, cons
 
 // Q on a line (lv, lm); Flip folds in J (lm -> -lm).
 template <bool Flip, class T>
-RGA_ALWAYS_INLINE constexpr line<T> line_motor(const rigid_parts<T>& q, const vec3<T>& lv, const vec3<T>& lm) {
+[[nodiscard]] RGA_ALWAYS_INLINE constexpr line<T> line_motor(const rigid_parts<T>& q, const vec3<T>& lv, const vec3<T>& lm) {
   const T two(2);
   const vec3<T> a = cross(q.v, lv);
   const vec3<T> b = Flip ? cross(lm, q.v) : cross(q.v, lm);
@@ -164,7 +164,7 @@ RGA_ALWAYS_INLINE constexpr line<T> line_motor(const rigid_parts<T>& q, const ve
 
 // Q on a plane (g, gw); Flip folds in J (gw -> -gw).
 template <bool Flip, class T>
-RGA_ALWAYS_INLINE constexpr plane<T> plane_motor(const rigid_parts<T>& q, const vec3<T>& g, const T& gw) {
+[[nodiscard]] RGA_ALWAYS_INLINE constexpr plane<T> plane_motor(const rigid_parts<T>& q, const vec3<T>& g, const T& gw) {
   const T two(2);
   const vec3<T> a = cross(q.v, g);
   const vec3<T> e = q.vw * a + cross(q.v, a);
@@ -185,14 +185,14 @@ using transform_scalar = common_scalar_t<scalar_of<X>, scalar_of<U>>;
 // transform_needs_unit_operator; checked where preconditions are, not counted, not in NDEBUG).
 // 25 multiplies, 18 adds.
 template <class A, class B>
-RGA_ALWAYS_INLINE constexpr point<common_scalar_t<A, B>> transform(const motor<A>& q, const point<B>& p) {
+[[nodiscard]] RGA_ALWAYS_INLINE constexpr point<common_scalar_t<A, B>> transform(const motor<A>& q, const point<B>& p) {
   using T = common_scalar_t<A, B>;
   detail::expects_unit_operator(q);
   return detail::motion::point_motor(detail::motion::parts<T>(q), {T(p.x), T(p.y), T(p.z)}, T(p.w));
 }
 // 51 multiplies, 39 adds.
 template <class A, class B>
-RGA_ALWAYS_INLINE constexpr line<common_scalar_t<A, B>> transform(const motor<A>& q, const line<B>& l) {
+[[nodiscard]] RGA_ALWAYS_INLINE constexpr line<common_scalar_t<A, B>> transform(const motor<A>& q, const line<B>& l) {
   using T = common_scalar_t<A, B>;
   detail::expects_unit_operator(q);
   return detail::motion::line_motor<false>(detail::motion::parts<T>(q), {T(l.vx), T(l.vy), T(l.vz)},
@@ -200,14 +200,14 @@ RGA_ALWAYS_INLINE constexpr line<common_scalar_t<A, B>> transform(const motor<A>
 }
 // 29 multiplies, 21 adds.
 template <class A, class B>
-RGA_ALWAYS_INLINE constexpr plane<common_scalar_t<A, B>> transform(const motor<A>& q, const plane<B>& g) {
+[[nodiscard]] RGA_ALWAYS_INLINE constexpr plane<common_scalar_t<A, B>> transform(const motor<A>& q, const plane<B>& g) {
   using T = common_scalar_t<A, B>;
   detail::expects_unit_operator(q);
   return detail::motion::plane_motor<false>(detail::motion::parts<T>(q), {T(g.x), T(g.y), T(g.z)}, T(g.w));
 }
 // Q ⟇ R ⟇ Q̰: the motion R seen in the frame moved by Q (51 multiplies, 39 adds).
 template <class A, class B>
-RGA_ALWAYS_INLINE constexpr motor<common_scalar_t<A, B>> transform(const motor<A>& q, const motor<B>& r) {
+[[nodiscard]] RGA_ALWAYS_INLINE constexpr motor<common_scalar_t<A, B>> transform(const motor<A>& q, const motor<B>& r) {
   using T = common_scalar_t<A, B>;
   detail::expects_unit_operator(q);
   const line<T> l = detail::motion::line_motor<false>(detail::motion::parts<T>(q), {T(r.vx), T(r.vy), T(r.vz)},
@@ -216,7 +216,7 @@ RGA_ALWAYS_INLINE constexpr motor<common_scalar_t<A, B>> transform(const motor<A
 }
 // The point part as a point, the plane part as a plane (54 multiplies, 39 adds).
 template <class A, class B>
-RGA_ALWAYS_INLINE constexpr flector<common_scalar_t<A, B>> transform(const motor<A>& q, const flector<B>& f) {
+[[nodiscard]] RGA_ALWAYS_INLINE constexpr flector<common_scalar_t<A, B>> transform(const motor<A>& q, const flector<B>& f) {
   using T = common_scalar_t<A, B>;
   detail::expects_unit_operator(q);
   const auto k = detail::motion::parts<T>(q);
@@ -228,27 +228,27 @@ RGA_ALWAYS_INLINE constexpr flector<common_scalar_t<A, B>> transform(const motor
 // ---- flectors ----------------------------------------------------------------------------
 // The same costs as for motors.
 template <class A, class B>
-RGA_ALWAYS_INLINE constexpr point<common_scalar_t<A, B>> transform(const flector<A>& f, const point<B>& p) {
+[[nodiscard]] RGA_ALWAYS_INLINE constexpr point<common_scalar_t<A, B>> transform(const flector<A>& f, const point<B>& p) {
   using T = common_scalar_t<A, B>;
   detail::expects_unit_operator(f);
   return detail::motion::point_flector(detail::motion::parts<T>(f), {T(p.x), T(p.y), T(p.z)}, T(p.w));
 }
 template <class A, class B>
-RGA_ALWAYS_INLINE constexpr line<common_scalar_t<A, B>> transform(const flector<A>& f, const line<B>& l) {
+[[nodiscard]] RGA_ALWAYS_INLINE constexpr line<common_scalar_t<A, B>> transform(const flector<A>& f, const line<B>& l) {
   using T = common_scalar_t<A, B>;
   detail::expects_unit_operator(f);
   return detail::motion::line_motor<true>(detail::motion::parts<T>(f), {T(l.vx), T(l.vy), T(l.vz)},
                                           {T(l.mx), T(l.my), T(l.mz)});
 }
 template <class A, class B>
-RGA_ALWAYS_INLINE constexpr plane<common_scalar_t<A, B>> transform(const flector<A>& f, const plane<B>& g) {
+[[nodiscard]] RGA_ALWAYS_INLINE constexpr plane<common_scalar_t<A, B>> transform(const flector<A>& f, const plane<B>& g) {
   using T = common_scalar_t<A, B>;
   detail::expects_unit_operator(f);
   return detail::motion::plane_motor<true>(detail::motion::parts<T>(f), {T(g.x), T(g.y), T(g.z)}, T(g.w));
 }
 // 51 multiplies, 39 adds, 1 negation (J negates R mw).
 template <class A, class B>
-RGA_ALWAYS_INLINE constexpr motor<common_scalar_t<A, B>> transform(const flector<A>& f, const motor<B>& r) {
+[[nodiscard]] RGA_ALWAYS_INLINE constexpr motor<common_scalar_t<A, B>> transform(const flector<A>& f, const motor<B>& r) {
   using T = common_scalar_t<A, B>;
   detail::expects_unit_operator(f);
   const line<T> l = detail::motion::line_motor<true>(detail::motion::parts<T>(f), {T(r.vx), T(r.vy), T(r.vz)},
@@ -256,7 +256,7 @@ RGA_ALWAYS_INLINE constexpr motor<common_scalar_t<A, B>> transform(const flector
   return motor<T>(l.vx, l.vy, l.vz, T(r.vw), l.mx, l.my, l.mz, T(-T(r.mw)));
 }
 template <class A, class B>
-RGA_ALWAYS_INLINE constexpr flector<common_scalar_t<A, B>> transform(const flector<A>& f, const flector<B>& u) {
+[[nodiscard]] RGA_ALWAYS_INLINE constexpr flector<common_scalar_t<A, B>> transform(const flector<A>& f, const flector<B>& u) {
   using T = common_scalar_t<A, B>;
   detail::expects_unit_operator(f);
   const auto k = detail::motion::parts<T>(f);
@@ -268,7 +268,7 @@ RGA_ALWAYS_INLINE constexpr flector<common_scalar_t<A, B>> transform(const flect
 // ---- everything else: the fused sandwich (expr/sandwich.hpp) ------------------------------
 // Any other operator or operand shape (a plane as a reflection, a sparse value, ...).
 template <value X, value U>
-constexpr auto transform(const X& x, const U& u) {
+[[nodiscard]] constexpr auto transform(const X& x, const U& u) {
   return sandwich(x, u);
 }
 
@@ -279,7 +279,7 @@ constexpr auto transform(const X& x, const U& u) {
 // antidot product rather than the whole product. For a motor or flector that satisfies its
 // constraint X ⟇ X̰ = (X ∘ X) 𝟙 exactly, so X ⟇ inverse(X) = 𝟙; for a unit one inverse(X) = X̰.
 template <value X>
-constexpr auto inverse(const X& x) {
+[[nodiscard]] constexpr auto inverse(const X& x) {
   using T = scalar_of<X>;
   const T n = coefficient<antiscalar_index<algebra_of<X>>>(antidot(x, x));
   expects<precondition::inverse_needs_nonzero_weight>(!(n == T(0)));
@@ -289,32 +289,32 @@ constexpr auto inverse(const X& x) {
 namespace detail {
 // The formulas of constrain below for a weight |v|² + vw² = n.
 template <class T>
-constexpr motor<T> constrain_formula(const motor<T>& q, const T& n) {
+[[nodiscard]] constexpr motor<T> constrain_formula(const motor<T>& q, const T& n) {
   expects<precondition::constrain_needs_nonzero_weight>(!(n == T(0)));
   const T k = (q.vx * q.mx + q.vy * q.my + q.vz * q.mz + q.vw * q.mw) / n;
   const T w = math::sqrt(n);
   return motor<T>(geometric_antiproduct(q / w, e1234 - k * scalar_one));
 }
 template <class T>
-constexpr flector<T> constrain_formula(const flector<T>& f, const T& n) {
+[[nodiscard]] constexpr flector<T> constrain_formula(const flector<T>& f, const T& n) {
   expects<precondition::constrain_needs_nonzero_weight>(!(n == T(0)));
   const T k = (f.gx * f.px + f.gy * f.py + f.gz * f.pz + f.pw * f.gw) / n;
   const T w = math::sqrt(n);
   return flector<T>(geometric_antiproduct(f / w, e1234 + k * scalar_one));
 }
 template <class T>
-constexpr T constrain_weight(const motor<T>& q) {
+[[nodiscard]] constexpr T constrain_weight(const motor<T>& q) {
   return q.vx * q.vx + q.vy * q.vy + q.vz * q.vz + q.vw * q.vw;
 }
 template <class T>
-constexpr T constrain_weight(const flector<T>& f) {
+[[nodiscard]] constexpr T constrain_weight(const flector<T>& f) {
   return f.gx * f.gx + f.gy * f.gy + f.gz * f.gz + f.pw * f.pw;
 }
 // At every scale: an X whose weight n is out of its safe range is first multiplied by the power
 // of two that brings its weight norm into [1, 2) (exact; core/scaling.hpp), so that n and the
 // constraint's dot products neither overflow nor underflow.
 template <class X>
-constexpr X constrain_any_scale(const X& x) {
+[[nodiscard]] constexpr X constrain_any_scale(const X& x) {
   using T = scalar_of<X>;
   const T n = constrain_weight(x);
   if constexpr (scaled_norms<T>) {
@@ -333,7 +333,7 @@ constexpr X constrain_any_scale(const X& x) {
 // motor of weight 1e-300 or 1e300 is constrained as the same motor at scale 1). Precondition:
 // non-zero weight.
 template <class T>
-constexpr motor<T> constrain(const motor<T>& q) {
+[[nodiscard]] constexpr motor<T> constrain(const motor<T>& q) {
   return detail::constrain_any_scale(q);
 }
 
@@ -342,7 +342,7 @@ constexpr motor<T> constrain(const motor<T>& q) {
 // F / ‖F‖○ ⟇ (𝟙 + k 1) with k = (g·p + pw gw) / (pw² + |g|²): p -= k g, gw -= k pw. Any scale;
 // precondition: non-zero weight.
 template <class T>
-constexpr flector<T> constrain(const flector<T>& f) {
+[[nodiscard]] constexpr flector<T> constrain(const flector<T>& f) {
   return detail::constrain_any_scale(f);
 }
 

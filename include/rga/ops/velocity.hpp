@@ -43,7 +43,7 @@ struct point_velocity_needs_nonzero_weight {
 // The velocity line of angular velocity ω = (wx, wy, wz) and linear velocity v = (vx, vy, vz) of
 // the body point at the origin.
 template <class T>
-constexpr line<T> velocity(T wx, T wy, T wz, T vx, T vy, T vz) {
+[[nodiscard]] constexpr line<T> velocity(T wx, T wy, T wz, T vx, T vy, T vz) {
   return line<T>(wx, wy, wz, vx, vy, vz);
 }
 
@@ -51,7 +51,7 @@ constexpr line<T> velocity(T wx, T wy, T wz, T vx, T vy, T vz) {
 // the axis while sliding at linear_speed along its direction: ω â − u â☆ with â the unitized axis.
 // Precondition: the axis has non-zero weight (motion_axis_needs_nonzero_weight).
 template <class T>
-constexpr line<T> screw_velocity(const line<T>& axis, T angular_speed, T linear_speed) {
+[[nodiscard]] constexpr line<T> screw_velocity(const line<T>& axis, T angular_speed, T linear_speed) {
   const line<T> a = detail::unitized_by_weight<precondition::motion_axis_needs_nonzero_weight>(axis);
   return line<T>(T(angular_speed * a.vx), T(angular_speed * a.vy), T(angular_speed * a.vz),
                  T(angular_speed * a.mx + linear_speed * a.vx), T(angular_speed * a.my + linear_speed * a.vy),
@@ -61,7 +61,7 @@ constexpr line<T> screw_velocity(const line<T>& axis, T angular_speed, T linear_
 // The velocity v + ω × x of the body point at p (x = p / pw), as a direction (a point at
 // infinity). Precondition: p has non-zero weight (point_velocity_needs_nonzero_weight).
 template <class T>
-constexpr point<T> point_velocity(const line<T>& v, const point<T>& p) {
+[[nodiscard]] constexpr point<T> point_velocity(const line<T>& v, const point<T>& p) {
   expects<precondition::point_velocity_needs_nonzero_weight>(!(p.w == T(0)));
   const T x = p.x / p.w, y = p.y / p.w, z = p.z / p.w;
   return point<T>(T(v.mx + v.vy * z - v.vz * y), T(v.my + v.vz * x - v.vx * z), T(v.mz + v.vx * y - v.vy * x), T(0));
@@ -69,21 +69,21 @@ constexpr point<T> point_velocity(const line<T>& v, const point<T>& p) {
 
 // The motion after time t under the constant world-frame velocity v: exp⟇((t/2) v), a unit motor.
 template <class T>
-constexpr motor<T> motor_from_velocity(const line<T>& v, T t) {
+[[nodiscard]] constexpr motor<T> motor_from_velocity(const line<T>& v, T t) {
   return exp(line<T>((t / T(2)) * v));
 }
 
 // One step of dt under the world-frame velocity v: exp((dt/2) v) ⟇ Q, constrained.
 // Precondition: Q has non-zero weight (constrain_needs_nonzero_weight).
 template <class T>
-constexpr motor<T> integrate_world(const motor<T>& q, const line<T>& v, T dt) {
+[[nodiscard]] constexpr motor<T> integrate_world(const motor<T>& q, const line<T>& v, T dt) {
   return constrain(motor<T>(geometric_antiproduct(motor_from_velocity(v, dt), q)));
 }
 
 // One step of dt under the body-frame velocity v_body: Q ⟇ exp((dt/2) v_body), constrained.
 // Precondition: Q has non-zero weight (constrain_needs_nonzero_weight).
 template <class T>
-constexpr motor<T> integrate_body(const motor<T>& q, const line<T>& v_body, T dt) {
+[[nodiscard]] constexpr motor<T> integrate_body(const motor<T>& q, const line<T>& v_body, T dt) {
   return constrain(motor<T>(geometric_antiproduct(q, motor_from_velocity(v_body, dt))));
 }
 

@@ -119,7 +119,7 @@ template <user_type U, class X>
 namespace detail {
 // r back as the first user type among Us whose rga type r is; r itself if none.
 template <class... Us, class R>
-constexpr auto back_as(R&& r) {
+[[nodiscard]] constexpr auto back_as(R&& r) {
   using V = std::remove_cvref_t<R>;
   constexpr std::size_t n = sizeof...(Us);
   constexpr std::array<bool, n == 0 ? 1 : n> match{(user_type<Us> && std::is_same_v<rga_type_t<Us>, V>)...};
@@ -138,7 +138,7 @@ constexpr auto back_as(R&& r) {
 // rotor-shaped value (an Eigen quaternion) as a motor. Anything else as it is. By value: x may
 // be the temporary that to_rga made.
 template <class X>
-constexpr auto as_named(const X& x) {
+[[nodiscard]] constexpr auto as_named(const X& x) {
   if constexpr (is_basic_multivector<X> && std::is_same_v<algebra_of<X>, rigid3>) {
     using T = scalar_of<X>;
     constexpr shape_t s = shape_of<X>;
@@ -159,7 +159,7 @@ constexpr auto as_named(const X& x) {
   }
 }
 template <class U>
-constexpr auto to_named(const U& u) {
+[[nodiscard]] constexpr auto to_named(const U& u) {
   return as_named(to_rga(u));
 }
 
@@ -168,7 +168,7 @@ constexpr auto to_named(const U& u) {
 // result (a quaternion from a motor: these functions of rotations about the origin are rotations
 // about the origin, so the other blades are zero).
 template <class... Us, class R>
-constexpr auto back_as_narrowed(R&& r) {
+[[nodiscard]] constexpr auto back_as_narrowed(R&& r) {
   using V = std::remove_cvref_t<R>;
   constexpr std::size_t n = sizeof...(Us);
   constexpr auto fits = []<class U>(std::type_identity<U>) {
@@ -233,7 +233,7 @@ struct point_adapter {
   }(), "rga: RGA_ADAPT_POINT takes distinct blades of the algebra other than the projective one (w = 1 is implied)");
   using R = result_type_t<Alg, T, shape>;
 
-  static constexpr R to_rga(const U& u) {
+  [[nodiscard]] static constexpr R to_rga(const U& u) {
     std::array<T, shape_size(shape)> c{};
     c[slot_of(shape, w_blade)] = T(1);
     [&]<std::size_t... K>(std::index_sequence<K...>) {
@@ -242,7 +242,7 @@ struct point_adapter {
     return make_result<Alg, T, shape>(c);
   }
   // The Euclidean point: each coordinate divided by w.
-  static constexpr U from_rga(const R& p) {
+  [[nodiscard]] static constexpr U from_rga(const R& p) {
     U u{};
     write(u, p);
     return u;
@@ -268,7 +268,7 @@ namespace detail {
 // id) stay as they were in u, for a struct adapted member by member (RGA_ADAPT, RGA_ADAPT_POINT);
 // a type adapted by conversion functions is from_rga(r).
 template <user_type U, class R>
-constexpr U written_over(const U& u, const R& r) {
+[[nodiscard]] constexpr U written_over(const U& u, const R& r) {
   if constexpr (user_value<U>) {
     U t = u;
     convert_into(t, r);
@@ -283,7 +283,7 @@ constexpr U written_over(const U& u, const R& r) {
 }
 // transform's result: the moved u, as a U when the result has its rga type.
 template <class U, class R>
-constexpr auto moved(const U& u, R&& r) {
+[[nodiscard]] constexpr auto moved(const U& u, R&& r) {
   using V = std::remove_cvref_t<R>;
   if constexpr (user_type<U> && std::is_same_v<rga_type_t<U>, V>)
     return written_over(u, r);

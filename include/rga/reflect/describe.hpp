@@ -45,7 +45,7 @@ concept described_by_accessors = requires { D::accessors(); };
 
 // Member K (declaration order) of s, by reference.
 template <class D, std::size_t K, class S>
-constexpr auto& member_ref(S& s) {
+[[nodiscard]] constexpr auto& member_ref(S& s) {
   if constexpr (described_by_accessors<D>)
     return std::get<K>(D::accessors())(s);
   else
@@ -55,7 +55,7 @@ constexpr auto& member_ref(S& s) {
 // The vector blades of an algebra: those of non-zero square (e1 e2 e3) and the projective ones
 // (square zero: e4 in rigid3, e3 in rigid2).
 template <class Alg>
-constexpr shape_t vector_blades(bool projective) {
+[[nodiscard]] constexpr shape_t vector_blades(bool projective) {
   shape_t s = 0;
   for (std::size_t v = 0; v < Alg::dim; ++v)
     if ((Alg::metric[v] == 0) == projective) s |= shape_t{1} << Alg::basis.index_of_mask[std::uint32_t{1} << v];
@@ -101,12 +101,12 @@ struct named_layout {
 
   // The diagnostic machinery is instantiated only for a type that declares an unknown blade.
   template <std::size_t K>
-  static constexpr bool report_unknown_blade() {
+  [[nodiscard]] static constexpr bool report_unknown_blade() {
     using report = decltype(spell<unknown_blade_name_in_named_type>([] { return D::blades[K]; }));
     static_assert(report::value, "rga: a named type declares a blade name that its algebra does not have");
     return false;
   }
-  static constexpr bool check_names() {
+  [[nodiscard]] static constexpr bool check_names() {
     if constexpr (data.first_unknown >= 0)
       return report_unknown_blade<static_cast<std::size_t>(data.first_unknown)>();
     else
@@ -165,11 +165,11 @@ struct value_traits<S> {
   using scalar_type = typename D::scalar_type;
   static constexpr shape_t shape = detail::named_layout<S>::shape;
   template <std::size_t Slot>
-  static constexpr const scalar_type& get(const S& s) {
+  [[nodiscard]] static constexpr const scalar_type& get(const S& s) {
     return detail::member_ref<D, detail::named_layout<S>::member_of_slot[Slot]>(s);
   }
   template <std::size_t Slot>
-  static constexpr scalar_type& get(S& s) {
+  [[nodiscard]] static constexpr scalar_type& get(S& s) {
     return detail::member_ref<D, detail::named_layout<S>::member_of_slot[Slot]>(s);
   }
 };
@@ -188,12 +188,12 @@ struct value_traits<S> {
     return r;
   }();
   template <std::size_t Slot>
-  static constexpr const scalar_type& get(const S& s) {
+  [[nodiscard]] static constexpr const scalar_type& get(const S& s) {
     constexpr scalar_type S::*m = slot_members[Slot];
     return s.*m;
   }
   template <std::size_t Slot>
-  static constexpr scalar_type& get(S& s) {
+  [[nodiscard]] static constexpr scalar_type& get(S& s) {
     constexpr scalar_type S::*m = slot_members[Slot];
     return s.*m;
   }
@@ -203,7 +203,7 @@ struct value_traits<S> {
 // (static_cast of each coefficient, narrowing included): the way to get an adapted struct (which
 // has no converting constructor) out of a computation, and to go from double to float.
 template <class Target, operand V>
-constexpr Target value_cast(const V& v) {
+[[nodiscard]] constexpr Target value_cast(const V& v) {
   Target t{};
   detail::convert_into<true>(t, v);
   return t;
@@ -344,7 +344,7 @@ constexpr Target value_cast(const V& v) {
         RGA_DETAIL_FOR_EACH(RGA_DETAIL_NAME, ~, RGA_DETAIL_COMMA, first __VA_OPT__(, ) __VA_ARGS__)};         \
     static constexpr std::array<std::string_view, RGA_DETAIL_COUNT(first __VA_OPT__(, ) __VA_ARGS__)> blades{ \
         RGA_DETAIL_FOR_EACH(RGA_DETAIL_BLADE, ~, RGA_DETAIL_COMMA, first __VA_OPT__(, ) __VA_ARGS__)};        \
-    static constexpr auto accessors() {                                                                       \
+    [[nodiscard]] static constexpr auto accessors() {                                                                       \
       return std::tuple{RGA_DETAIL_FOR_EACH(RGA_DETAIL_ACCESSOR, ~, RGA_DETAIL_COMMA, first __VA_OPT__(, ) __VA_ARGS__)}; \
     }                                                                                                         \
     Extra                                                                                                     \

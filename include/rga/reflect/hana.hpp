@@ -15,7 +15,7 @@ template <class S>
 concept has_own_hana_accessors = requires { typename S::hana_accessors_impl; };
 
 template <class S, std::size_t K>
-constexpr auto hana_member_key() {
+[[nodiscard]] constexpr auto hana_member_key() {
   using D = named_description<S>;
   return [&]<std::size_t... I>(std::index_sequence<I...>) { return boost::hana::string_c<D::names[K][I]...>; }(
       std::make_index_sequence<D::names[K].size()>{});
@@ -24,7 +24,7 @@ constexpr auto hana_member_key() {
 
 template <class S>
 struct boost::hana::accessors_impl<S, boost::hana::when<rga::named_type<S> && !rga::detail::has_own_hana_accessors<S>>> {
-  static constexpr auto apply() {
+  [[nodiscard]] static constexpr auto apply() {
     using D = rga::named_description<S>;
     return [&]<std::size_t... K>(std::index_sequence<K...>) {
       return boost::hana::make_tuple(boost::hana::make_pair(

@@ -39,7 +39,7 @@ struct captured_text : std::basic_streambuf<char, Traits> {
 // Whether a coefficient's text needs parentheses to stay one term: a space, or a sign that is
 // not an exponent's (a custom scalar printing "a + b", a locale's digit grouping). A number alone,
 // exponent and "inf" / "nan" included, never does: the space before the blade ends it.
-constexpr bool needs_parentheses(std::string_view n) {
+[[nodiscard]] constexpr bool needs_parentheses(std::string_view n) {
   for (std::size_t i = 0; i < n.size(); ++i) {
     if (n[i] == ' ') return true;
     const bool exponent_sign = i > 0 && (n[i - 1] == 'e' || n[i - 1] == 'E' || n[i - 1] == 'p' || n[i - 1] == 'P');

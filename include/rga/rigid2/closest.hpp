@@ -18,21 +18,21 @@ using rga::closest_pair;
 
 namespace detail::closest {
 template <class T>
-constexpr line<T> scaled(const line<T>& l) {
+[[nodiscard]] constexpr line<T> scaled(const line<T>& l) {
   const T ax = math::abs(l.x), ay = math::abs(l.y);
   const T s = ax > ay ? ax : ay;
   rga::expects<rga::precondition::closest_points_needs_nonzero_weight>(!(s == T(0)));
   return line<T>(T(l.x / s), T(l.y / s), T(l.z / s));
 }
 template <class T>
-constexpr point<T> at_weight_one(const point<T>& p) {
+[[nodiscard]] constexpr point<T> at_weight_one(const point<T>& p) {
   return point<T>(T(p.x / p.w), T(p.y / p.w), T(1));
 }
 }  // namespace detail::closest
 
 // The point on k and the point on l nearest each other (weight 1). Precondition: non-zero weights.
 template <class T>
-constexpr closest_pair<point<T>> closest_points(const line<T>& k0, const line<T>& l0) {
+[[nodiscard]] constexpr closest_pair<point<T>> closest_points(const line<T>& k0, const line<T>& l0) {
   const line<T> k = detail::closest::scaled(k0), l = detail::closest::scaled(l0);
   const point<T> m = rga::antiwedge(k, l);
   const T kk = k.x * k.x + k.y * k.y, ll = l.x * l.x + l.y * l.y;

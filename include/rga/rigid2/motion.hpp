@@ -100,7 +100,7 @@ using matrix3 = std::array<std::array<T, 3>, 3>;
 namespace detail {
 // x / ‖x‖○ with a named precondition.
 template <class Reason, value X>
-constexpr auto unitized(const X& x) {
+[[nodiscard]] constexpr auto unitized(const X& x) {
   return rga::detail::unitized_by_weight<Reason>(x);  // at every scale (core/scaling.hpp)
 }
 }  // namespace detail
@@ -152,7 +152,7 @@ constexpr flector<T> flector<T>::transflection(const line<T>& mirror, T distance
 // l's, the counterclockwise rotation through 2α about k ∨ l; for parallel lines the translation by
 // twice their distance, across them from k to l.
 template <class A, class B>
-constexpr motor<common_scalar_t<A, B>> motor_from_lines(const line<A>& l, const line<B>& k) {
+[[nodiscard]] constexpr motor<common_scalar_t<A, B>> motor_from_lines(const line<A>& l, const line<B>& k) {
   return geometric_antiproduct(l, k);
 }
 
@@ -160,7 +160,7 @@ constexpr motor<common_scalar_t<A, B>> motor_from_lines(const line<A>& l, const 
 // turn about p, then about q: the translation by 2 (q − p) for unit points (its e123 coefficient
 // is −q_w p_w; −Q moves as Q does).
 template <class A, class B>
-constexpr motor<common_scalar_t<A, B>> motor_from_points(const point<A>& q, const point<B>& p) {
+[[nodiscard]] constexpr motor<common_scalar_t<A, B>> motor_from_points(const point<A>& q, const point<B>& p) {
   return geometric_antiproduct(q, p);
 }
 
@@ -169,7 +169,7 @@ constexpr motor<common_scalar_t<A, B>> motor_from_points(const point<A>& q, cons
 // 𝟙 + l̂ ⟇ k̂ unitized (the half of l̂ ⟇ k̂ that keeps orientations). Precondition: l is not k
 // reversed nor antiparallel to it (then every half turn about a point midway carries k onto l).
 template <class T>
-constexpr motor<T> line_to_line(const line<T>& k, const line<T>& l) {
+[[nodiscard]] constexpr motor<T> line_to_line(const line<T>& k, const line<T>& l) {
   const line<T> kh = detail::unitized<precondition::reflection_needs_nonzero_weight>(k);
   const line<T> lh = detail::unitized<precondition::reflection_needs_nonzero_weight>(l);
   const motor<T> q = motor<T>(geometric_antiproduct(lh, kh)) + e123;
@@ -186,7 +186,7 @@ struct transform_operator {
   T a{}, b{}, tx{}, ty{};
 
   template <class U>
-  constexpr point<common_scalar_t<T, U>> operator()(const point<U>& p) const {
+  [[nodiscard]] constexpr point<common_scalar_t<T, U>> operator()(const point<U>& p) const {
     using R = common_scalar_t<T, U>;
     const R x(p.x), y(p.y), w(p.w);
     if constexpr (Improper)
@@ -196,7 +196,7 @@ struct transform_operator {
   }
 
   template <class U>
-  constexpr line<common_scalar_t<T, U>> operator()(const line<U>& l) const {
+  [[nodiscard]] constexpr line<common_scalar_t<T, U>> operator()(const line<U>& l) const {
     using R = common_scalar_t<T, U>;
     const R nx(l.x), ny(l.y), d(l.z);
     if constexpr (Improper) {
@@ -213,7 +213,7 @@ struct transform_operator {
 // the result is not the sandwich; transform_needs_unit_operator, checked where preconditions are,
 // not counted). 6 multiplies, 5 adds.
 template <class T>
-constexpr transform_operator<T, false> make_transform_operator(const motor<T>& q) {
+[[nodiscard]] constexpr transform_operator<T, false> make_transform_operator(const motor<T>& q) {
   if constexpr (rga::detail::unit_checked<T>)
     if (rga::detail::unit_check_active<T>())
       rga::detail::expects_unit<precondition::transform_needs_unit_operator>(T(q.z * q.z + q.w * q.w), T(0), T(0));
@@ -222,7 +222,7 @@ constexpr transform_operator<T, false> make_transform_operator(const motor<T>& q
 }
 // Precondition: f is unit, x² + y² = 1 (as for motors). 6 multiplies, 5 adds.
 template <class T>
-constexpr transform_operator<T, true> make_transform_operator(const flector<T>& f) {
+[[nodiscard]] constexpr transform_operator<T, true> make_transform_operator(const flector<T>& f) {
   if constexpr (rga::detail::unit_checked<T>)
     if (rga::detail::unit_check_active<T>())
       rga::detail::expects_unit<precondition::transform_needs_unit_operator>(T(f.x * f.x + f.y * f.y), T(0), T(0));
@@ -234,26 +234,26 @@ constexpr transform_operator<T, true> make_transform_operator(const flector<T>& 
 // make_transform_operator), by the 2×3 formulas: on a point
 // 12 multiplies and 9 adds in all (a flector: and 1 negation), on a line the same.
 template <class A, class B>
-constexpr point<common_scalar_t<A, B>> transform(const motor<A>& q, const point<B>& p) {
+[[nodiscard]] constexpr point<common_scalar_t<A, B>> transform(const motor<A>& q, const point<B>& p) {
   return make_transform_operator(q)(p);
 }
 template <class A, class B>
-constexpr line<common_scalar_t<A, B>> transform(const motor<A>& q, const line<B>& l) {
+[[nodiscard]] constexpr line<common_scalar_t<A, B>> transform(const motor<A>& q, const line<B>& l) {
   return make_transform_operator(q)(l);
 }
 template <class A, class B>
-constexpr point<common_scalar_t<A, B>> transform(const flector<A>& f, const point<B>& p) {
+[[nodiscard]] constexpr point<common_scalar_t<A, B>> transform(const flector<A>& f, const point<B>& p) {
   return make_transform_operator(f)(p);
 }
 template <class A, class B>
-constexpr line<common_scalar_t<A, B>> transform(const flector<A>& f, const line<B>& l) {
+[[nodiscard]] constexpr line<common_scalar_t<A, B>> transform(const flector<A>& f, const line<B>& l) {
   return make_transform_operator(f)(l);
 }
 // Every other operator or operand (motors, flectors, sparse values, a line as a reflection): the
 // fused sandwich, which is exact for every X.
 template <value X, value U>
   requires(std::is_same_v<algebra_of<X>, rigid2> && std::is_same_v<algebra_of<U>, rigid2>)
-constexpr auto transform(const X& x, const U& u) {
+[[nodiscard]] constexpr auto transform(const X& x, const U& u) {
   return sandwich(x, u);
 }
 
@@ -263,7 +263,7 @@ constexpr auto transform(const X& x, const U& u) {
 // motor the matrix of p ↦ Q ⟇ p ⟇ Q̰, for a flector minus that of p ↦ F ⟇ p ⟇ F̰ (see above). For a
 // unit X it is [R t; 0 0 1] with det R = ±1.
 template <class T>
-constexpr matrix3<T> to_matrix(const motor<T>& q) {
+[[nodiscard]] constexpr matrix3<T> to_matrix(const motor<T>& q) {
   const T ww = q.w * q.w, zz = q.z * q.z, two(2), zero(0);
   const T c = ww - zz, s = two * q.w * q.z;
   return {{{c, s, T(two * T(q.x * q.z - q.w * q.y))},
@@ -271,7 +271,7 @@ constexpr matrix3<T> to_matrix(const motor<T>& q) {
            {zero, zero, T(ww + zz)}}};
 }
 template <class T>
-constexpr matrix3<T> to_matrix(const flector<T>& f) {
+[[nodiscard]] constexpr matrix3<T> to_matrix(const flector<T>& f) {
   const T xx = f.x * f.x, yy = f.y * f.y, two(2), zero(0);
   const T c = yy - xx, s = T(-(two * f.x * f.y));
   return {{{c, s, T(-(two * T(f.x * f.z + f.w * f.y)))},
@@ -280,11 +280,11 @@ constexpr matrix3<T> to_matrix(const flector<T>& f) {
 }
 // to_matrix(X̰): for a unit X the inverse of to_matrix(X).
 template <class T>
-constexpr matrix3<T> to_inverse_matrix(const motor<T>& q) {
+[[nodiscard]] constexpr matrix3<T> to_inverse_matrix(const motor<T>& q) {
   return to_matrix(motor<T>(T(-q.x), T(-q.y), T(-q.z), q.w));
 }
 template <class T>
-constexpr matrix3<T> to_inverse_matrix(const flector<T>& f) {
+[[nodiscard]] constexpr matrix3<T> to_inverse_matrix(const flector<T>& f) {
   return to_matrix(flector<T>(f.x, f.y, f.z, T(-f.w)));
 }
 
@@ -292,7 +292,7 @@ constexpr matrix3<T> to_inverse_matrix(const flector<T>& f) {
 // rounding): w ≥ 0. The half angle comes from (1 + cos φ, −sin φ) or (sin φ, cos φ − 1), whichever
 // is the longer, so half turns and rounding noise are fine.
 template <class T>
-constexpr motor<T> motor_from_matrix(const matrix3<T>& m) {
+[[nodiscard]] constexpr motor<T> motor_from_matrix(const matrix3<T>& m) {
   const T s = m[2][2];
   rga::expects<precondition::matrix_needs_nonzero_corner>(!(s == T(0)));
   const T r00 = m[0][0] / s, r01 = m[0][1] / s, r10 = m[1][0] / s, r11 = m[1][1] / s;
@@ -317,7 +317,7 @@ constexpr motor<T> motor_from_matrix(const matrix3<T>& m) {
 // The unit flector of a matrix [R t; 0 0 s] with s ≠ 0 and det R < 0 (a reflection, or a glide
 // reflection): x ≥ 0, or y > 0 when x = 0.
 template <class T>
-constexpr flector<T> flector_from_matrix(const matrix3<T>& m) {
+[[nodiscard]] constexpr flector<T> flector_from_matrix(const matrix3<T>& m) {
   const T s = m[2][2];
   rga::expects<precondition::matrix_needs_nonzero_corner>(!(s == T(0)));
   const T r00 = m[0][0] / s, r01 = m[0][1] / s, r10 = m[1][0] / s, r11 = m[1][1] / s;
@@ -346,7 +346,7 @@ constexpr flector<T> flector_from_matrix(const matrix3<T>& m) {
 // are the vectors). b ⟇ b = −z² 𝟙, so exp⟇(b) = 𝟙 cos z + b sin(z)/z (𝟙 + b when z = 0): a unit
 // motor. exp(−(φ/2) ĉ) is rotation(c, φ); exp((ty/2) e1 − (tx/2) e2) is translation(tx, ty).
 template <class T>
-constexpr motor<T> exp(const point<T>& b) {
+[[nodiscard]] constexpr motor<T> exp(const point<T>& b) {
   const T s = math::sin(b.w), c = math::cos(b.w);
   const T k = b.w == T(0) ? T(1) : T(s / b.w);
   return motor<T>(T(k * b.x), T(k * b.y), s, c);
@@ -355,7 +355,7 @@ constexpr motor<T> exp(const point<T>& b) {
 // The principal logarithm: the b with exp(b) = Q / ‖Q‖○ (or −Q / ‖Q‖○: they are one motion) and
 // |b.w| ≤ π/2, i.e. a rotation angle in [−π, π]. Precondition: Q has non-zero weight.
 template <class T>
-constexpr point<T> log(const motor<T>& q) {
+[[nodiscard]] constexpr point<T> log(const motor<T>& q) {
   motor<T> u = unitize(q);
   if (u.w < T(0)) u = motor<T>(-u);
   const T theta = math::atan2(u.z, u.w);
@@ -367,7 +367,7 @@ constexpr point<T> log(const motor<T>& q) {
 // φ/2 for φ in [−π, π], half the translation). (𝟙 + Q̂) unitized, Q̂ = ±Q / ‖Q‖○ with w ≥ 0.
 // Precondition: Q has non-zero weight.
 template <class T>
-constexpr motor<T> sqrt(const motor<T>& q) {
+[[nodiscard]] constexpr motor<T> sqrt(const motor<T>& q) {
   motor<T> u = unitize(q);
   if (u.w < T(0)) u = motor<T>(-u);
   return unitize(motor<T>(u + e123));
@@ -377,7 +377,7 @@ constexpr motor<T> sqrt(const motor<T>& q) {
 // the constant-speed rotation about the fixed center of Q2 ⟇ Q̰1 (or the translation), the shorter
 // way round.
 template <class T>
-constexpr motor<T> interpolate(const motor<T>& q1, const motor<T>& q2, std::type_identity_t<T> t) {
+[[nodiscard]] constexpr motor<T> interpolate(const motor<T>& q1, const motor<T>& q2, std::type_identity_t<T> t) {
   const motor<T> a = unitize(q1), b = unitize(q2);
   const motor<T> d = geometric_antiproduct(b, antireverse(a));
   const point<T> l = log(d);
@@ -388,7 +388,7 @@ constexpr motor<T> interpolate(const motor<T>& q1, const motor<T>& q2, std::type
 // from Q1's (the shorter way). Every value of non-zero weight is a motor in 2D, so no constraint
 // is needed.
 template <class T>
-constexpr motor<T> blend(const motor<T>& q1, const motor<T>& q2, std::type_identity_t<T> t) {
+[[nodiscard]] constexpr motor<T> blend(const motor<T>& q1, const motor<T>& q2, std::type_identity_t<T> t) {
   // The side from the unitized motors: q1.z q2.z + q1.w q2.w itself overflows for large weights.
   const motor<T> a = unitize(q1), u = unitize(q2);
   const T s = a.z * u.z + a.w * u.w;
@@ -401,21 +401,21 @@ constexpr motor<T> blend(const motor<T>& q1, const motor<T>& q2, std::type_ident
 // Preconditions: those of the single-type overloads above.
 template <class A, class B>
   requires(!std::is_same_v<A, B>)
-constexpr motor<common_scalar_t<A, B>> interpolate(const motor<A>& q1, const motor<B>& q2,
+[[nodiscard]] constexpr motor<common_scalar_t<A, B>> interpolate(const motor<A>& q1, const motor<B>& q2,
                                                    std::type_identity_t<common_scalar_t<A, B>> t) {
   using T = common_scalar_t<A, B>;
   return interpolate<T>(motor<T>(q1), motor<T>(q2), t);
 }
 template <class A, class B>
   requires(!std::is_same_v<A, B>)
-constexpr motor<common_scalar_t<A, B>> blend(const motor<A>& q1, const motor<B>& q2,
+[[nodiscard]] constexpr motor<common_scalar_t<A, B>> blend(const motor<A>& q1, const motor<B>& q2,
                                              std::type_identity_t<common_scalar_t<A, B>> t) {
   using T = common_scalar_t<A, B>;
   return blend<T>(motor<T>(q1), motor<T>(q2), t);
 }
 template <class A, class B>
   requires(!std::is_same_v<A, B>)
-constexpr motor<common_scalar_t<A, B>> line_to_line(const line<A>& k, const line<B>& l) {
+[[nodiscard]] constexpr motor<common_scalar_t<A, B>> line_to_line(const line<A>& k, const line<B>& l) {
   using T = common_scalar_t<A, B>;
   return line_to_line<T>(line<T>(k), line<T>(l));
 }

@@ -38,10 +38,10 @@ template <class T = double>
 struct motor {
   RGA_COMPONENTS(motor, rigid2, T, (x, e1), (y, e2), (z, e3), (w, e123))
   // The identity motion: e123.
-  static constexpr motor identity() { return motor(T(0), T(0), T(0), T(1)); }
+  [[nodiscard]] static constexpr motor identity() { return motor(T(0), T(0), T(0), T(1)); }
   // Defined in rigid2/motion.hpp (included by rga/planar.hpp); full angles, counterclockwise.
-  static constexpr motor rotation(const point<T>& center, T angle);
-  static constexpr motor translation(T x, T y);
+  [[nodiscard]] static constexpr motor rotation(const point<T>& center, T angle);
+  [[nodiscard]] static constexpr motor translation(T x, T y);
 };
 
 // x e23 + y e31 + z e12 + w 1: a (unit) line for a reflection, plus w for a glide along it.
@@ -49,15 +49,15 @@ template <class T = double>
 struct flector {
   RGA_COMPONENTS(flector, rigid2, T, (x, e23), (y, e31), (z, e12), (w, 1))
   // Defined in rigid2/motion.hpp (included by rga/planar.hpp).
-  static constexpr flector reflection(const line<T>& mirror);
-  static constexpr flector transflection(const line<T>& mirror, T distance);
+  [[nodiscard]] static constexpr flector reflection(const line<T>& mirror);
+  [[nodiscard]] static constexpr flector transflection(const line<T>& mirror, T distance);
 };
 
 // scalar·1 + antiscalar·e123: a homogeneous magnitude, value() = scalar / antiscalar.
 template <class T = double>
 struct magnitude {
   RGA_COMPONENTS(magnitude, rigid2, T, (scalar, 1), (antiscalar, e123))
-  constexpr T value() const { return scalar / antiscalar; }
+  [[nodiscard]] constexpr T value() const { return scalar / antiscalar; }
 };
 
 // CTAD for point{x, y} and the component constructors.

@@ -101,7 +101,7 @@ constexpr flector<T> flector<T>::inversion(const point<T>& p) {
 // rotation through 2α about that line; for parallel planes a translation along their normal by
 // twice their distance.
 template <class A, class B>
-constexpr motor<common_scalar_t<A, B>> motor_from_planes(const plane<A>& h, const plane<B>& g) {
+[[nodiscard]] constexpr motor<common_scalar_t<A, B>> motor_from_planes(const plane<A>& h, const plane<B>& g) {
   return geometric_antiproduct(h, g);
 }
 
@@ -109,14 +109,14 @@ constexpr motor<common_scalar_t<A, B>> motor_from_planes(const plane<A>& h, cons
 // then about l: a screw about the common perpendicular of k and l through twice their angle and
 // twice their distance (its square root carries k onto l).
 template <class A, class B>
-constexpr motor<common_scalar_t<A, B>> motor_from_lines(const line<A>& l, const line<B>& k) {
+[[nodiscard]] constexpr motor<common_scalar_t<A, B>> motor_from_lines(const line<A>& l, const line<B>& k) {
   return geometric_antiproduct(l, k);
 }
 
 // q ⟇ p: the point reflection through p, then through q: the translation by 2 (q − p) for unit
 // points. (Its e1234 coefficient is −q_w p_w: e4 ⟇ e4 = −𝟙; −Q moves exactly as Q does.)
 template <class A, class B>
-constexpr motor<common_scalar_t<A, B>> motor_from_points(const point<A>& q, const point<B>& p) {
+[[nodiscard]] constexpr motor<common_scalar_t<A, B>> motor_from_points(const point<A>& q, const point<B>& p) {
   return geometric_antiproduct(q, p);
 }
 

@@ -30,11 +30,11 @@ struct motor {
   RGA_COMPONENTS(motor, rigid3, T, (vx, e41), (vy, e42), (vz, e43), (vw, e1234), (mx, e23), (my, e31), (mz, e12),
                  (mw, 1))
   // The identity motion: e1234.
-  static constexpr motor identity() { return motor(T(0), T(0), T(0), T(1), T(0), T(0), T(0), T(0)); }
+  [[nodiscard]] static constexpr motor identity() { return motor(T(0), T(0), T(0), T(1), T(0), T(0), T(0), T(0)); }
   // Defined in rigid3/motion.hpp (included by rga.hpp); full angles and displacements.
-  static constexpr motor rotation(const line<T>& axis, T angle);
-  static constexpr motor translation(T x, T y, T z);
-  static constexpr motor screw(const line<T>& axis, T angle, T displacement);
+  [[nodiscard]] static constexpr motor rotation(const line<T>& axis, T angle);
+  [[nodiscard]] static constexpr motor translation(T x, T y, T z);
+  [[nodiscard]] static constexpr motor screw(const line<T>& axis, T angle, T displacement);
 };
 
 template <class T = double>
@@ -42,17 +42,17 @@ struct flector {
   RGA_COMPONENTS(flector, rigid3, T, (px, e1), (py, e2), (pz, e3), (pw, e4), (gx, e423), (gy, e431), (gz, e412),
                  (gw, e321))
   // Defined in rigid3/motion.hpp (included by rga.hpp); full angles and displacements.
-  static constexpr flector reflection(const plane<T>& g);
-  static constexpr flector rotoreflection(const line<T>& axis, T angle, const plane<T>& g);
-  static constexpr flector transflection(const plane<T>& g, T x, T y, T z);
-  static constexpr flector inversion(const point<T>& p);
+  [[nodiscard]] static constexpr flector reflection(const plane<T>& g);
+  [[nodiscard]] static constexpr flector rotoreflection(const line<T>& axis, T angle, const plane<T>& g);
+  [[nodiscard]] static constexpr flector transflection(const plane<T>& g, T x, T y, T z);
+  [[nodiscard]] static constexpr flector inversion(const point<T>& p);
 };
 
 // scalar·1 + antiscalar·e1234: a homogeneous magnitude, value() = scalar / antiscalar.
 template <class T = double>
 struct magnitude {
   RGA_COMPONENTS(magnitude, rigid3, T, (scalar, 1), (antiscalar, e1234))
-  constexpr T value() const { return scalar / antiscalar; }
+  [[nodiscard]] constexpr T value() const { return scalar / antiscalar; }
 };
 
 // CTAD for point{x, y, z} and the component constructors.
