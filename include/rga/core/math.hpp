@@ -26,12 +26,12 @@ namespace rga::math {
 
 namespace detail {
 template <class T>
-constexpr T cabs(const T& x) {
+[[nodiscard]] constexpr T cabs(const T& x) {
   return x < T(0) ? T(-x) : x;
 }
 
 template <class T>
-constexpr T ce_sqrt(const T& x) {
+[[nodiscard]] constexpr T ce_sqrt(const T& x) {
   if (!(T(0) < x)) return T(0);
   // Newton from a power-of-two guess: converges in a few dozen steps for any double.
   T g = T(1);
@@ -188,7 +188,7 @@ constexpr long double ce_sin_cos(long double x) {
 // Scalars other than float, double and long double (constexpr user types): the plain reduction
 // by 2π in T, exact only while |x| is small.
 template <class T>
-constexpr T reduce_angle(T x) {
+[[nodiscard]] constexpr T reduce_angle(T x) {
   const T two_pi = T(2 * pi_ld);
   if (cabs(x) > T(pi_ld)) {
     const long long k = static_cast<long long>(x / two_pi);
@@ -239,7 +239,7 @@ constexpr T ce_cos(T x) {
 
 // atan for |x| <= 1 by argument halving and the series; atan2 by quadrant.
 template <class T>
-constexpr T ce_atan_unit(T x) {
+[[nodiscard]] constexpr T ce_atan_unit(T x) {
   // atan(x) = 2 atan(x / (1 + sqrt(1 + x^2))): two halvings bring |x| below 0.25.
   // (explicit <T> and T(...) throughout: with expression-template scalars, e.g. mpfr_float,
   // x * x is an expression node, not a T)
@@ -257,7 +257,7 @@ constexpr T ce_atan_unit(T x) {
 }
 
 template <class T>
-constexpr T ce_atan2(const T& y, const T& x) {
+[[nodiscard]] constexpr T ce_atan2(const T& y, const T& x) {
   const T pi = T(pi_ld);
   if (x == T(0) && y == T(0)) return T(0);
   if (cabs(y) < cabs(x) || cabs(y) == cabs(x)) {
@@ -290,7 +290,7 @@ concept has_atan2 = requires(const T& x) { atan2(x, x); };
 }  // namespace adl
 
 template <class T>
-constexpr T sqrt(const T& x) {
+[[nodiscard]] constexpr T sqrt(const T& x) {
   if (std::is_constant_evaluated()) return detail::ce_sqrt(x);
   if constexpr (adl::has_sqrt<T>) {
     using std::sqrt;
@@ -300,7 +300,7 @@ constexpr T sqrt(const T& x) {
   }
 }
 template <class T>
-constexpr T sin(const T& x) {
+[[nodiscard]] constexpr T sin(const T& x) {
   if (std::is_constant_evaluated()) return detail::ce_sin(x);
   if constexpr (adl::has_sin<T>) {
     using std::sin;
@@ -310,7 +310,7 @@ constexpr T sin(const T& x) {
   }
 }
 template <class T>
-constexpr T cos(const T& x) {
+[[nodiscard]] constexpr T cos(const T& x) {
   if (std::is_constant_evaluated()) return detail::ce_cos(x);
   if constexpr (adl::has_cos<T>) {
     using std::cos;
@@ -320,7 +320,7 @@ constexpr T cos(const T& x) {
   }
 }
 template <class T>
-constexpr T atan2(const T& y, const T& x) {
+[[nodiscard]] constexpr T atan2(const T& y, const T& x) {
   if (std::is_constant_evaluated()) return detail::ce_atan2(y, x);
   if constexpr (adl::has_atan2<T>) {
     using std::atan2;
@@ -330,7 +330,7 @@ constexpr T atan2(const T& y, const T& x) {
   }
 }
 template <class T>
-constexpr T abs(const T& x) {
+[[nodiscard]] constexpr T abs(const T& x) {
   return detail::cabs(x);
 }
 
