@@ -73,7 +73,7 @@ inline constexpr std::uint32_t two_over_pi[two_over_pi_limbs] = {  // 2/π = Σ 
 inline constexpr long double pio2_hi = 0xc90fdaa22168c234p-63L, pio2_lo = 0xc4c6628b80dc1cd1p-127L;  // π/2 = hi + lo
 
 // x · 2^k, exactly (powers of two only scale the exponent; no underflow for the values here).
-constexpr long double scaled(long double x, int k) {
+[[nodiscard]] constexpr long double scaled(long double x, int k) {
   for (; k >= 32; k -= 32) x *= 4294967296.0L;
   for (; k <= -32; k += 32) x /= 4294967296.0L;
   for (; k > 0; --k) x *= 2;
@@ -82,7 +82,7 @@ constexpr long double scaled(long double x, int k) {
 }
 
 // The 32 bits of 2/π from bit i on (bit 1 is the first after the binary point).
-constexpr std::uint32_t two_over_pi_bits(int i) {
+[[nodiscard]] constexpr std::uint32_t two_over_pi_bits(int i) {
   const int p = i - 1, limb = p / 32, off = p % 32;
   const std::uint64_t hi = two_over_pi[limb], lo = limb + 1 < int(two_over_pi_limbs) ? two_over_pi[limb + 1] : 0;
   return std::uint32_t(off == 0 ? hi : (hi << off | lo >> (32 - off)));
@@ -94,7 +94,7 @@ struct reduced_angle {
 };
 
 // x = k π/2 + r for finite x ≥ 0.
-constexpr reduced_angle reduce_half_pi(long double x) {
+[[nodiscard]] constexpr reduced_angle reduce_half_pi(long double x) {
   if (x <= pio2_hi / 2) return {x, 0};
   // x = m 2^e, 2^63 ≤ m < 2^64
   int e = 0;
@@ -153,7 +153,7 @@ constexpr reduced_angle reduce_half_pi(long double x) {
   return {negative ? -r : r, quadrant};
 }
 
-constexpr long double sin_series(long double x) {
+[[nodiscard]] constexpr long double sin_series(long double x) {
   long double term = x, sum = x;
   for (int n = 1; n < 30; ++n) {
     term = -term * x * x / static_cast<long double>((2 * n) * (2 * n + 1));
@@ -163,7 +163,7 @@ constexpr long double sin_series(long double x) {
   }
   return sum;
 }
-constexpr long double cos_series(long double x) {
+[[nodiscard]] constexpr long double cos_series(long double x) {
   long double term = 1, sum = 1;
   for (int n = 1; n < 30; ++n) {
     term = -term * x * x / static_cast<long double>((2 * n - 1) * (2 * n));
@@ -176,7 +176,7 @@ constexpr long double cos_series(long double x) {
 
 // sin (Cosine = false) or cos of x in long double, x finite.
 template <bool Cosine>
-constexpr long double ce_sin_cos(long double x) {
+[[nodiscard]] constexpr long double ce_sin_cos(long double x) {
   const bool negative = x < 0;
   const reduced_angle a = reduce_half_pi(negative ? -x : x);
   const int q = (a.quadrant + (Cosine ? 1 : 0)) & 3;  // cos x = sin(x + π/2)
@@ -200,7 +200,7 @@ template <class T>
 }
 
 template <class T>
-constexpr T ce_sin(T x) {
+[[nodiscard]] constexpr T ce_sin(T x) {
   if constexpr (std::is_floating_point_v<T>) {
     rga::expects<rga::precondition::constexpr_angle_must_be_finite>(
         !(x != x) && x <= std::numeric_limits<T>::max() && x >= std::numeric_limits<T>::lowest());
@@ -219,7 +219,7 @@ constexpr T ce_sin(T x) {
 }
 
 template <class T>
-constexpr T ce_cos(T x) {
+[[nodiscard]] constexpr T ce_cos(T x) {
   if constexpr (std::is_floating_point_v<T>) {
     rga::expects<rga::precondition::constexpr_angle_must_be_finite>(
         !(x != x) && x <= std::numeric_limits<T>::max() && x >= std::numeric_limits<T>::lowest());
@@ -337,21 +337,21 @@ template <class T>
 // A quiet NaN (0 for a type without one): the documented result of a refused call in a release
 // build. epsilon: numeric_limits' (0 for a type without limits, e.g. exact rationals).
 template <class T>
-constexpr T quiet_nan() {
+[[nodiscard]] constexpr T quiet_nan() {
   if constexpr (std::numeric_limits<T>::has_quiet_NaN)
     return std::numeric_limits<T>::quiet_NaN();
   else
     return T(0);
 }
 template <class T>
-constexpr T epsilon() {
+[[nodiscard]] constexpr T epsilon() {
   if constexpr (std::numeric_limits<T>::is_specialized)
     return std::numeric_limits<T>::epsilon();
   else
     return T(0);
 }
 template <class T>
-constexpr bool isnan(const T& x) {
+[[nodiscard]] constexpr bool isnan(const T& x) {
   return x != x;
 }
 

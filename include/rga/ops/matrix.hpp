@@ -94,7 +94,7 @@ template <bool Inverse, bool Flip, class T>
 }
 
 template <class T, std::size_t N>
-constexpr T cube_of_largest(const std::array<std::array<T, N>, N>& r) {
+[[nodiscard]] constexpr T cube_of_largest(const std::array<std::array<T, N>, N>& r) {
   T big(0);
   for (const auto& row : r)
     for (const T& x : row) big = math::abs(x) > big ? math::abs(x) : big;

@@ -126,11 +126,11 @@ template <class T>
 // NaN in any component (x != x only for NaN). norm3's comparisons skip a NaN beside zeros, so the
 // functions that branch on a zero norm test for it first: NaN in, NaN out.
 template <class T>
-constexpr bool has_nan(const vec3<T>& a) {
+[[nodiscard]] constexpr bool has_nan(const vec3<T>& a) {
   return a.x != a.x || a.y != a.y || a.z != a.z;
 }
 template <class T>
-constexpr T nan_value() {
+[[nodiscard]] constexpr T nan_value() {
   return math::quiet_nan<T>();
 }
 
@@ -147,7 +147,7 @@ struct unit_line_result {
   bool zero;
 };
 template <class T>
-constexpr unit_line_result<T> unit_line(const line<T>& a) {
+[[nodiscard]] constexpr unit_line_result<T> unit_line(const line<T>& a) {
   const vec3<T> v{a.vx, a.vy, a.vz};
   T big = math::abs(a.vx) > math::abs(a.vy) ? math::abs(a.vx) : math::abs(a.vy);
   big = math::abs(a.vz) > big ? math::abs(a.vz) : big;
@@ -363,7 +363,7 @@ template <class T>
 // than 4 ε may be an exact zero, with no rotation axis; that is refused. NaN in, NaN out.
 namespace detail::screw {
 template <class T>
-constexpr motor<T> line_to_line(const line<T>& k, const line<T>& l) {
+[[nodiscard]] constexpr motor<T> line_to_line(const line<T>& k, const line<T>& l) {
   const auto kh = unit_line(k), lh = unit_line(l);
   expects<precondition::line_to_line_needs_nonzero_weight>(!(kh.zero || lh.zero));
   const line<T> h(kh.value.vx + lh.value.vx, kh.value.vy + lh.value.vy, kh.value.vz + lh.value.vz,
@@ -383,7 +383,7 @@ constexpr motor<T> line_to_line(const line<T>& k, const line<T>& l) {
 
 // Preconditions (above): non-zero weights, directions not opposite within 4 ε (release: NaN).
 template <class T>
-constexpr motor<T> line_to_line(const line<T>& k, const line<T>& l) {
+[[nodiscard]] constexpr motor<T> line_to_line(const line<T>& k, const line<T>& l) {
   if constexpr (std::is_same_v<T, float>) {
     // in double: the unit directions' roundings (≈ ε/2 each) would otherwise be all that is left
     // of a bisector sum of size 2 cos(α/2), e.g. 6 % of it for lines π − 1e-6 apart; the float

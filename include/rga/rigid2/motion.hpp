@@ -176,7 +176,7 @@ template <class A, class B>
 // cannot tell from zero, is refused (NaN in release builds). NaN in, NaN out.
 namespace detail {
 template <class T>
-constexpr motor<T> line_to_line(const line<T>& k, const line<T>& l) {
+[[nodiscard]] constexpr motor<T> line_to_line(const line<T>& k, const line<T>& l) {
   const auto unit = [](const line<T>& a) {
     const T big = math::abs(a.x) > math::abs(a.y) ? math::abs(a.x) : math::abs(a.y);
     const bool nan = a.x != a.x || a.y != a.y;
@@ -197,7 +197,7 @@ constexpr motor<T> line_to_line(const line<T>& k, const line<T>& l) {
 }
 }  // namespace detail
 template <class T>
-constexpr motor<T> line_to_line(const line<T>& k, const line<T>& l) {
+[[nodiscard]] constexpr motor<T> line_to_line(const line<T>& k, const line<T>& l) {
   if constexpr (std::is_same_v<T, float>) {
     // in double, as 3D's: the float inputs are exact there, the result is rounded once
     const motor<double> r =
