@@ -140,7 +140,7 @@ inline std::string rga_formulas_markdown() {
       "Variables: points `p`, `q`, `r` (`x e1 + y e2 + z e3 + w e4`); lines `l`, `k`\n"
       "(`vx e41 + vy e42 + vz e43 + mx e23 + my e31 + mz e12`); planes `f`, `g`, `h`\n"
       "(`x e423 + y e431 + z e412 + w e321`); motors `Q`, `R`\n"
-      "(`vx e41 + vy e42 + vz e43 + vw e1234 + mx e23 + my e31 + mz e12 + mw 1`). Blades as in API.md:\n"
+      "(`vx e41 + vy e42 + vz e43 + vw e1234 + mx e23 + my e31 + mz e12 + mw 1`). Blades as in docs/reference.md:\n"
       "`e41` is e4∧e1, `e321` is e3∧e2∧e1, `e1234` the antiscalar. In a polynomial the positive terms\n"
       "come first; `p.x^2` is a square. Lengyel's notation: ∧ wedge (join), ∨ antiwedge (meet),\n"
       "⟇ geometric antiproduct, ☆ weight dual, ★ bulk dual, ṵ antireverse.\n");

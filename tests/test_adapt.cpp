@@ -163,6 +163,10 @@ TEST_CASE("an x, y, z struct adapted with RGA_ADAPT_POINT is a point of weight 1
   const rga::line<double> l = rga::wedge(a, Vec3{4, 6, 3});
   CHECK(l == rga::line<double>(rga::wedge(point<double>(1, 2, 3), point<double>(4, 6, 3))));
   static_assert(std::is_same_v<rga::rga_type_t<Vec3>, point<double>>);
+  // euclidean takes it too (its weight is 1, so it comes back unchanged, as a Vec3).
+  const auto e = rga::euclidean(a);
+  static_assert(std::is_same_v<decltype(e), const Vec3>);
+  CHECK(near(e, {1, 2, 3}));
 }
 
 TEST_CASE("RGA_ADAPT_POINT in the plane: w = 1 on e3", "[adapt]") {

@@ -187,3 +187,16 @@ TEST_CASE("the printed form of exponents and non-finite coefficients", "[print]"
   STATIC_REQUIRE(!rga::detail::needs_parentheses("1e-07"));
   STATIC_REQUIRE(!rga::detail::needs_parentheses("-nan"));
 }
+
+TEST_CASE("showpos and a field width do not change a value's printed form", "[print]") {
+  const rga::point<double> p{1, -2, 3};
+  std::ostringstream plain, flagged;
+  plain << p << '|';
+  flagged << std::showpos << std::setw(10) << p << '|';
+  CHECK(plain.str() == "e1 - 2 e2 + 3 e3 + e4|");
+  CHECK(flagged.str() == plain.str());
+  // The stream's other format flags still apply to every coefficient.
+  std::ostringstream fixed;
+  fixed << std::fixed << std::setprecision(1) << rga::point<double>{0.25, 2, 3};
+  CHECK(fixed.str() == "0.2 e1 + 2.0 e2 + 3.0 e3 + 1.0 e4");
+}

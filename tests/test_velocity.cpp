@@ -113,3 +113,23 @@ TEST_CASE("velocity is constexpr, zero-weight inputs are refused by name", "[vel
   CHECK_THROWS_WITH(rga::screw_velocity(rga::line<double>(0, 0, 0, 1, 0, 0), 1.0, 0.0),
                     rga::precondition::motion_axis_needs_nonzero_weight::what);
 }
+
+TEST_CASE("velocity functions take numbers of other types, as the rest of rga does", "[velocity]") {
+  // velocity(0, 0, 1, 0.5, 0, 0): the common type of the six numbers.
+  const auto v = rga::velocity(0, 0, 1, 0.5, 0, 0);
+  STATIC_REQUIRE(std::is_same_v<decltype(v), const rga::line<double>>);
+  CHECK(v == rga::line<double>(0, 0, 1, 0.5, 0, 0));
+  STATIC_REQUIRE(std::is_same_v<decltype(rga::velocity(0, 0, 1, 0, 0, 0)), rga::line<int>>);
+  // Speeds and times in the line's scalar; origin (a point<int>) with a double velocity.
+  const rga::line<double> z = rga::wedge(rga::point<double>{1, 0, 0}, rga::point<double>{1, 0, 1});
+  CHECK(rga::screw_velocity(z, 2, 0.5) == rga::screw_velocity(z, 2.0, 0.5));
+  CHECK(rga::motor_from_velocity(v, 1) == rga::motor_from_velocity(v, 1.0));
+  const rga::motor<float> qf = rga::motor_from_velocity(rga::line<float>(0, 0, 1, 0, 0, 0), 0.5);
+  CHECK(std::abs(qf.vw - std::cos(0.25f)) < 1e-6f);
+  // The origin moves at v itself: (0.5, 0, 0), and (1, 0, 0) at v + ω × x = (0.5, 1, 0).
+  CHECK(rga::point_velocity(v, rga::origin) == rga::point<double>(0.5, 0, 0, 0));
+  CHECK(rga::point_velocity(v, rga::point<int>{1, 0, 0}) == rga::point<double>(0.5, 1, 0, 0));
+  const rga::motor<double> q = rga::motor<double>::identity();
+  CHECK(rga::integrate_world(q, v, 1) == rga::integrate_world(q, v, 1.0));
+  CHECK(rga::integrate_body(q, v, 1) == rga::integrate_body(q, v, 1.0));
+}

@@ -24,6 +24,8 @@
 // never trips transform's unit precondition however long it runs.
 #pragma once
 
+#include <type_traits>
+
 #include "../core/arithmetic.hpp"
 #include "../core/precondition.hpp"
 #include "../core/products.hpp"
@@ -41,17 +43,21 @@ struct point_velocity_needs_nonzero_weight {
 }  // namespace precondition
 
 // The velocity line of angular velocity ω = (wx, wy, wz) and linear velocity v = (vx, vy, vz) of
-// the body point at the origin.
-template <class T>
-[[nodiscard]] constexpr line<T> velocity(T wx, T wy, T wz, T vx, T vy, T vz) {
-  return line<T>(wx, wy, wz, vx, vy, vz);
+// the body point at the origin. The six numbers may be of different arithmetic types (0 and 0.5):
+// the line's scalar is their common type (std::common_type_t).
+template <class WX, class WY, class WZ, class VX, class VY, class VZ,
+          class T = std::common_type_t<WX, WY, WZ, VX, VY, VZ>>
+[[nodiscard]] constexpr line<T> velocity(WX wx, WY wy, WZ wz, VX vx, VY vy, VZ vz) {
+  return line<T>(T(wx), T(wy), T(wz), T(vx), T(vy), T(vz));
 }
 
 // Spinning at angular_speed (radians per unit time, right-handed about the axis direction) about
 // the axis while sliding at linear_speed along its direction: ω â − u â☆ with â the unitized axis.
 // Precondition: the axis has non-zero weight (motion_axis_needs_nonzero_weight).
+// The speeds are taken in the axis's scalar (screw_velocity(axis, 2, 0.5) on a double axis).
 template <class T>
-[[nodiscard]] constexpr line<T> screw_velocity(const line<T>& axis, T angular_speed, T linear_speed) {
+[[nodiscard]] constexpr line<T> screw_velocity(const line<T>& axis, std::type_identity_t<T> angular_speed,
+                                               std::type_identity_t<T> linear_speed) {
   const line<T> a = detail::unitized_by_weight<precondition::motion_axis_needs_nonzero_weight>(axis);
   return line<T>(T(angular_speed * a.vx), T(angular_speed * a.vy), T(angular_speed * a.vz),
                  T(angular_speed * a.mx + linear_speed * a.vx), T(angular_speed * a.my + linear_speed * a.vy),
@@ -59,31 +65,36 @@ template <class T>
 }
 
 // The velocity v + ω × x of the body point at p (x = p / pw), as a direction (a point at
-// infinity). Precondition: p has non-zero weight (point_velocity_needs_nonzero_weight).
-template <class T>
-[[nodiscard]] constexpr point<T> point_velocity(const line<T>& v, const point<T>& p) {
+// infinity), in the common scalar of v and p (rga::origin is a point<int>).
+// Precondition: p has non-zero weight (point_velocity_needs_nonzero_weight).
+template <class A, class B, class T = common_scalar_t<A, B>>
+[[nodiscard]] constexpr point<T> point_velocity(const line<A>& va, const point<B>& pb) {
+  const line<T> v(va);
+  const point<T> p(pb);
   expects<precondition::point_velocity_needs_nonzero_weight>(!(p.w == T(0)));
   const T x = p.x / p.w, y = p.y / p.w, z = p.z / p.w;
   return point<T>(T(v.mx + v.vy * z - v.vz * y), T(v.my + v.vz * x - v.vx * z), T(v.mz + v.vx * y - v.vy * x), T(0));
 }
 
 // The motion after time t under the constant world-frame velocity v: exp⟇((t/2) v), a unit motor.
+// t is taken in v's scalar (motor_from_velocity(v, 1) on a double line).
 template <class T>
-[[nodiscard]] constexpr motor<T> motor_from_velocity(const line<T>& v, T t) {
+[[nodiscard]] constexpr motor<T> motor_from_velocity(const line<T>& v, std::type_identity_t<T> t) {
   return exp(line<T>((t / T(2)) * v));
 }
 
 // One step of dt under the world-frame velocity v: exp((dt/2) v) ⟇ Q, constrained.
 // Precondition: Q has non-zero weight (constrain_needs_nonzero_weight).
 template <class T>
-[[nodiscard]] constexpr motor<T> integrate_world(const motor<T>& q, const line<T>& v, T dt) {
+[[nodiscard]] constexpr motor<T> integrate_world(const motor<T>& q, const line<T>& v, std::type_identity_t<T> dt) {
   return constrain(motor<T>(geometric_antiproduct(motor_from_velocity(v, dt), q)));
 }
 
 // One step of dt under the body-frame velocity v_body: Q ⟇ exp((dt/2) v_body), constrained.
 // Precondition: Q has non-zero weight (constrain_needs_nonzero_weight).
 template <class T>
-[[nodiscard]] constexpr motor<T> integrate_body(const motor<T>& q, const line<T>& v_body, T dt) {
+[[nodiscard]] constexpr motor<T> integrate_body(const motor<T>& q, const line<T>& v_body,
+                                               std::type_identity_t<T> dt) {
   return constrain(motor<T>(geometric_antiproduct(q, motor_from_velocity(v_body, dt))));
 }
 

@@ -54,6 +54,10 @@ void print_term(std::basic_ostream<char, Traits>& os, const T& c, std::string_vi
   captured_text<Traits> buffer;
   std::basic_ostream<char, Traits> num(&buffer);
   num.copyfmt(os);
+  // The signs are the terms' own (" - ", " + "): showpos would add a second one, and a field
+  // width would pad single coefficients (operator<< ignores width, see below).
+  num.unsetf(decltype(num)::showpos);  // (dependent: <ios> is complete where a stream is printed to)
+  num.width(0);
   bool negative = c < T(0);
   num << (negative ? T(-c) : c);
   std::basic_string<char, Traits> n = std::move(buffer.text);
@@ -78,11 +82,14 @@ void print_term(std::basic_ostream<char, Traits>& os, const T& c, std::string_vi
 }
 }  // namespace detail
 
-// Components with zero coefficients are skipped, in basis order.
+// Components with zero coefficients are skipped, in basis order. The stream's number format
+// (precision, fixed, scientific, locale) applies to each coefficient; showpos and the field width
+// do not (a value is several numbers: the width is reset, as after any output).
 template <class Traits, value X>
 std::basic_ostream<char, Traits>& operator<<(std::basic_ostream<char, Traits>& os, const X& x) {
   using Alg = algebra_of<X>;
   using T = scalar_of<X>;
+  os.width(0);
   const auto d = to_dense(x);
   bool first = true;
   for (std::size_t i = 0; i < d.size(); ++i) {
