@@ -69,11 +69,11 @@ const auto M = sweep::make_arg(flat(pl::to_matrix(q1)), std::vector<ld>{0.33L, 0
 
 expectations poly() { return {}; }
 expectations exact() { return expectations().set({C::denormal, C::tiny, C::huge}, {sweep::value}); }
-expectations scaled() { return expectations().set({C::denormal, C::tiny, C::huge}, {sweep::pending}); }
+expectations scaled() { return expectations().set({C::denormal, C::tiny, C::huge}, {sweep::value}); }
 expectations weighted(const char* reason) { return scaled().set({C::pzero, C::nzero, C::at_infinity}, refuses(reason)); }
 expectations unit_operator() {
-  return expectations().set({C::pzero, C::nzero, C::at_infinity, C::denormal, C::tiny, C::huge, C::pinf, C::ninf},
-                            {sweep::unit_only});
+  return expectations().set({C::pzero, C::nzero, C::at_infinity, C::denormal, C::tiny, C::huge},
+                            refuses("is not unit"));
 }
 
 }  // namespace

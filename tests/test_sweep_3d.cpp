@@ -85,15 +85,17 @@ const auto M = sweep::make_arg(
 // components, so extreme scales give the value too.
 expectations poly() { return {}; }
 expectations exact() { return expectations().set({C::denormal, C::tiny, C::huge}, {sweep::value}); }
-// Norms and everything that unitizes: extreme scales are issue 20 item 2.
-expectations scaled() { return expectations().set({C::denormal, C::tiny, C::huge}, {sweep::pending}); }
+// Norms and everything that unitizes: right at every scale (core/scaling.hpp), so extreme
+// scales give the long double value.
+expectations scaled() { return expectations().set({C::denormal, C::tiny, C::huge}, {sweep::value}); }
 expectations weighted(const char* reason) {
   return scaled().set({C::pzero, C::nzero, C::at_infinity}, refuses(reason));
 }
-// The operator of transform: unit by precondition (another change checks it).
+// The operator of transform: unit by precondition (rigid3/unit.hpp), refused by name; ±Inf is
+// refused or gives a non-finite result (the default).
 expectations unit_operator() {
-  return expectations().set({C::pzero, C::nzero, C::at_infinity, C::denormal, C::tiny, C::huge, C::pinf, C::ninf},
-                            {sweep::unit_only});
+  return expectations().set({C::pzero, C::nzero, C::at_infinity, C::denormal, C::tiny, C::huge},
+                            refuses("is not unit"));
 }
 
 const char* const zero_weight = "zero weight";

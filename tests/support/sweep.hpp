@@ -45,10 +45,8 @@ inline const char* cls_name(int c) {
 //   nan: some component is NaN;  nonfinite: refused, or some component NaN or Inf
 //   finite: no refusal, every component finite;  invariant: equal to the ordinary input's result
 //   (homogeneous scale);  refused: precondition_error whose message contains `reason`
-//   any: anything but a crash, a hang or a sanitizer report;  pending: the same, for extreme
-//   scales that issue 20 item 2 (norms by scaled sums, another change) is to make right;
-//   unit_only: the same, for a transform's operator, which must be unit (another change checks it)
-enum kind : int { value, nan_out, nonfinite, finite, invariant, refused, any, pending, unit_only };
+//   any: anything but a crash, a hang or a sanitizer report
+enum kind : int { value, nan_out, nonfinite, finite, invariant, refused, any };
 struct expect {
   kind k = value;
   const char* reason = nullptr;
@@ -179,9 +177,7 @@ void check(const char* row, int arg, int c, const expect& e, const outcome& o, c
       CHECK(o.refused);
       CHECK_THAT(o.message, Catch::Contains(e.reason));
       break;
-    case any:
-    case pending:
-    case unit_only: break;
+    case any: break;
   }
 }
 
@@ -313,8 +309,6 @@ struct table {
         case invariant: return "as at scale 1";
         case refused: return std::string("refused: ") + e.reason;
         case any: return "no crash";
-        case pending: return "no crash (item 2)";
-        case unit_only: return "no crash (X must be unit)";
       }
       return "?";
     };

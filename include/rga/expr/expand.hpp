@@ -45,7 +45,7 @@ struct trace_context {
   constexpr explicit trace_context(std::size_t groups) : group_begin(groups + 1) { group_begin[0] = 1; }
 
   // Opens the next group with n variables; returns its first id.
-  [[nodiscard]] constexpr std::size_t open_group(std::size_t n) {
+  constexpr std::size_t open_group(std::size_t n) {
     const std::size_t first = group_begin[opened];
     if (first + n > max_variables + 1) fused_expression_has_too_many_variables();
     group_begin[++opened] = static_cast<std::uint16_t>(first + n);
