@@ -70,6 +70,7 @@ const auto M = sweep::make_arg(flat(pl::to_matrix(q1)), std::vector<ld>{0.33L, 0
 expectations poly() { return {}; }
 expectations exact() { return expectations().set({C::denormal, C::tiny, C::huge}, {sweep::value}); }
 expectations scaled() { return expectations().set({C::denormal, C::tiny, C::huge}, {sweep::value}); }
+expectations measured() { return expectations().set({C::denormal, C::tiny, C::huge}, {sweep::measure}); }
 expectations weighted(const char* reason) { return scaled().set({C::pzero, C::nzero, C::at_infinity}, refuses(reason)); }
 expectations unit_operator() {
   return expectations().set({C::pzero, C::nzero, C::at_infinity, C::denormal, C::tiny, C::huge},
@@ -102,9 +103,9 @@ TEST_CASE("sweep: bad inputs through every public 2D function", "[sweep][2d]") {
   t.row("planar project(p, l)", {poly()}, [](auto a, auto b) { return pl::project(a, b); }, P, L);
   t.row("planar antiproject(l, p)", {poly()}, [](auto a, auto b) { return pl::antiproject(a, b); }, L, P);
   t.row("planar support(l)", {poly()}, [](auto a) { return pl::support(a); }, L);
-  t.row("planar distance(p, q)", {scaled()}, [](auto a, auto b) { return pl::distance(a, b); }, P, P);
-  t.row("planar distance(p, l)", {scaled()}, [](auto a, auto b) { return pl::distance(a, b); }, P, L);
-  t.row("planar angle(l, k)", {scaled()}, [](auto a, auto b) { return pl::angle(a, b); }, L, L);
+  t.row("planar distance(p, q)", {measured()}, [](auto a, auto b) { return pl::distance(a, b); }, P, P);
+  t.row("planar distance(p, l)", {measured()}, [](auto a, auto b) { return pl::distance(a, b); }, P, L);
+  t.row("planar angle(l, k)", {measured()}, [](auto a, auto b) { return pl::angle(a, b); }, L, L);
   const expectations angle_arg = expectations().set({C::denormal, C::tiny}, {sweep::value}).set(C::huge, {sweep::finite});
   t.row("planar motor::rotation(center, angle)", {weighted("the center has zero weight"), angle_arg},
         [](auto c, auto s) { return pl::motor<decltype(s)>::rotation(c, s); }, P, S);

@@ -61,6 +61,9 @@ auto value_arg(const V<ld>& a, const V<ld>& b, const V<ld>& simple, std::vector<
 // simple values: the origin, the z axis, the xy plane, the identity, the reflection in z = 0
 const auto P = value_arg(p1, p2, point<ld>(0, 0, 0, 1), {false, false, false, true});
 const auto L = value_arg(l1, l2, line<ld>(0, 0, 1, 0, 0, 0), {true, true, true, false, false, false});
+// A second line for rows whose two lines must differ: the distance of a line from itself is 0 / 0
+// at extreme scales, in every precision.
+const auto L2 = value_arg(l2, l1, line<ld>(0, 0, 1, 0, 0, 0), {true, true, true, false, false, false});
 const auto G = value_arg(g1, g2, plane<ld>(0, 0, 1, 0), {true, true, true, false});
 const auto Q = value_arg(q1, q2, motor<ld>::identity(), {true, true, true, true, false, false, false, false});
 const auto F = value_arg(f1, f2, flector<ld>(0, 0, 0, 0, 0, 0, 1, 0), {false, false, false, true, true, true, true, false});
@@ -88,6 +91,8 @@ expectations exact() { return expectations().set({C::denormal, C::tiny, C::huge}
 // Norms and everything that unitizes: right at every scale (core/scaling.hpp), so extreme
 // scales give the long double value.
 expectations scaled() { return expectations().set({C::denormal, C::tiny, C::huge}, {sweep::value}); }
+// distance and angle: magnitudes, compared by value() at extreme scales.
+expectations measured() { return expectations().set({C::denormal, C::tiny, C::huge}, {sweep::measure}); }
 expectations weighted(const char* reason) {
   return scaled().set({C::pzero, C::nzero, C::at_infinity}, refuses(reason));
 }
@@ -153,12 +158,12 @@ TEST_CASE("sweep: bad inputs through every public 3D function", "[sweep][3d]") {
   t.row("support(l)", {poly()}, [](auto a) { return support(a); }, L);
   t.row("antisupport(p)", {poly()}, [](auto a) { return antisupport(a); }, P);
   // measures (magnitudes: their two components)
-  t.row("distance(p, q)", {scaled()}, [](auto a, auto b) { return distance(a, b); }, P, P);
-  t.row("distance(p, l)", {scaled()}, [](auto a, auto b) { return distance(a, b); }, P, L);
-  t.row("distance(l, k)", {scaled()}, [](auto a, auto b) { return distance(a, b); }, L, L);
-  t.row("distance(p, g)", {scaled()}, [](auto a, auto b) { return distance(a, b); }, P, G);
-  t.row("angle(g, h)", {scaled()}, [](auto a, auto b) { return angle(a, b); }, G, G);
-  t.row("angle(l, k)", {scaled()}, [](auto a, auto b) { return angle(a, b); }, L, L);
+  t.row("distance(p, q)", {measured()}, [](auto a, auto b) { return distance(a, b); }, P, P);
+  t.row("distance(p, l)", {measured()}, [](auto a, auto b) { return distance(a, b); }, P, L);
+  t.row("distance(l, k)", {measured()}, [](auto a, auto b) { return distance(a, b); }, L, L2);
+  t.row("distance(p, g)", {measured()}, [](auto a, auto b) { return distance(a, b); }, P, G);
+  t.row("angle(g, h)", {measured()}, [](auto a, auto b) { return angle(a, b); }, G, G);
+  t.row("angle(l, k)", {measured()}, [](auto a, auto b) { return angle(a, b); }, L, L);
   // motions
   const char* axis_zero = "the axis has zero weight";
   const expectations angle_arg = expectations().set({C::denormal, C::tiny}, {sweep::value}).set(C::huge, {sweep::finite});

@@ -45,8 +45,10 @@ inline const char* cls_name(int c) {
 //   nan: some component is NaN;  nonfinite: refused, or some component NaN or Inf
 //   finite: no refusal, every component finite;  invariant: equal to the ordinary input's result
 //   (homogeneous scale);  refused: precondition_error whose message contains `reason`
-//   any: anything but a crash, a hang or a sanitizer report
-enum kind : int { value, nan_out, nonfinite, finite, invariant, refused, any };
+//   any: anything but a crash, a hang or a sanitizer report;  measure: a magnitude (distance,
+//   angle) whose value() (scalar / antiscalar) equals the long double one: at extreme scales rga
+//   may return the magnitude at unit weight (docs/geometry.md, "Scale")
+enum kind : int { value, nan_out, nonfinite, finite, invariant, refused, any, measure };
 struct expect {
   kind k = value;
   const char* reason = nullptr;
@@ -138,6 +140,19 @@ inline bool close(const outcome& a, const outcome& ref, ld tol) {
     if (!(std::abs(a.values[i] - ref.values[i]) <= tol * big)) return false;
   return true;
 }
+// Every component finite and within T's range.
+template <class T>
+bool fits(const outcome& o) {
+  for (ld v : o.values)
+    if (!(std::abs(v) <= ld(std::numeric_limits<T>::max()))) return false;
+  return true;
+}
+// scalar / antiscalar of a magnitude's dense coefficients (the first and the last).
+inline bool same_measure(const outcome& a, const outcome& ref, ld tol) {
+  if (a.values.size() != ref.values.size() || a.values.size() < 2) return false;
+  const ld x = a.values.front() / a.values.back(), y = ref.values.front() / ref.values.back();
+  return std::abs(x - y) <= tol * std::max(ld(1), std::abs(y));
+}
 inline std::string show(const outcome& o) {
   if (o.refused) return "refused: " + o.message;
   std::string s = "(";
@@ -161,7 +176,8 @@ void check(const char* row, int arg, int c, const expect& e, const outcome& o, c
   switch (e.k) {
     case value:
       CHECK(!o.refused);
-      if (!ref.refused && all_finite(ref)) CHECK(close(o, ref, tolerance<T>()));
+      // Compared where the exact result is a T (an inverse of a denormal motor overflows T).
+      if (!ref.refused && fits<T>(ref)) CHECK(close(o, ref, tolerance<T>()));
       break;
     case nan_out:
       // NaN beside zeros may also meet a precondition that the zeros break (zero weight)
@@ -177,6 +193,13 @@ void check(const char* row, int arg, int c, const expect& e, const outcome& o, c
       CHECK(o.refused);
       CHECK_THAT(o.message, Catch::Contains(e.reason));
       break;
+    case measure: {
+      CHECK(!o.refused);
+      INFO("value(): " << double(o.values.front() / o.values.back()) << ", long double "
+                       << double(ref.values.front() / ref.values.back()));
+      if (!ref.refused && all_finite(ref)) CHECK(same_measure(o, ref, tolerance<T>()));
+      break;
+    }
     case any: break;
   }
 }
@@ -309,6 +332,7 @@ struct table {
         case invariant: return "as at scale 1";
         case refused: return std::string("refused: ") + e.reason;
         case any: return "no crash";
+        case measure: return "value()";
       }
       return "?";
     };

@@ -259,7 +259,11 @@ namespace detail::screw {
 template <class T>
 [[nodiscard]] constexpr line<T> log_of_parts(const motion::rigid_parts<T>& u) {
   const T s = norm3(u.v);
-  if (s == T(0)) return line<T>(T(0), T(0), T(0), u.m.x, u.m.y, u.m.z);
+  if (s == T(0)) {
+    // A translation: mw is not read, so a NaN there must be passed on by hand (NaN in, NaN out).
+    if (u.mw != u.mw || has_nan(u.v)) return line<T>(nan_value<T>(), T(0), T(0), u.m.x, u.m.y, u.m.z);
+    return line<T>(T(0), T(0), T(0), u.m.x, u.m.y, u.m.z);
+  }
   const auto k = numbers(u, s);
   const vec3<T> bv = k.phi * k.n;
   const vec3<T> bm = T(k.phi / s) * k.m_perp + k.delta * k.n;

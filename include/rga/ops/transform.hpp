@@ -281,6 +281,16 @@ template <value X, value U>
 template <value X>
 [[nodiscard]] constexpr auto inverse(const X& x) {
   using T = scalar_of<X>;
+  if constexpr (detail::scaled_norms<T>) {
+    // At every scale (core/scaling.hpp): X ∘ X = ‖X‖○² over- or underflows for a weight beyond
+    // about 1e±154 (double); then with X' = X f in range, X⁻¹ = X̰ f² / (X' ∘ X') = ((c f) / n') f.
+    T s(0);
+    if (detail::needs_rescaling<detail::weight_part>(x, s)) {
+      const auto r = detail::rescaled<detail::weight_part>(x, s);
+      expects<precondition::inverse_needs_nonzero_weight>(!(r.s == T(0)));
+      return detail::map_coefficients<T>(antireverse(x), [&](const T& c) { return T(T(T(c * r.f) / r.s) * r.f); });
+    }
+  }
   const T n = coefficient<antiscalar_index<algebra_of<X>>>(antidot(x, x));
   expects<precondition::inverse_needs_nonzero_weight>(!(n == T(0)));
   return detail::map_coefficients<T>(antireverse(x), [&](const T& c) { return T(c / n); });
