@@ -11,17 +11,12 @@
 namespace pl = rga::planar;
 using sweep::expectations;
 using sweep::ld;
+using sweep::members;
+using namespace sweep::presets;
 using sweep::refuses;
 using C = sweep::cls;
 
 namespace {
-
-template <class V>
-std::vector<ld> members(const V& v) {
-  std::vector<ld> c;
-  rga::for_each_component(v, [&](auto, auto, ld x) { c.push_back(x); });
-  return c;
-}
 
 const pl::point<ld> p1(1.5L, -2, 1), p2(-0.5L, 1, 1.25L), p3(2, 0.25L, 1), p4(0.5L, 3, 1);
 const pl::line<ld> l1 = pl::wedge(p1, p2), l2 = pl::wedge(p3, p4);
@@ -67,15 +62,6 @@ const auto M = sweep::make_arg(flat(pl::to_matrix(q1)), std::vector<ld>{0.33L, 0
                                },
                                true);
 
-expectations poly() { return {}; }
-expectations exact() { return expectations().set({C::denormal, C::tiny, C::huge}, {sweep::value}); }
-expectations scaled() { return expectations().set({C::denormal, C::tiny, C::huge}, {sweep::value}); }
-expectations measured() { return expectations().set({C::denormal, C::tiny, C::huge}, {sweep::measure}); }
-expectations weighted(const char* reason) { return scaled().set({C::pzero, C::nzero, C::at_infinity}, refuses(reason)); }
-expectations unit_operator() {
-  return expectations().set({C::pzero, C::nzero, C::at_infinity, C::denormal, C::tiny, C::huge},
-                            refuses("is not unit"));
-}
 
 }  // namespace
 
@@ -87,15 +73,15 @@ TEST_CASE("sweep: bad inputs through every public 2D function", "[sweep][2d]") {
   t.row("planar geometric_product(p, q)", {poly()}, [](auto a, auto b) { return pl::geometric_product(a, b); }, P, P);
   t.row("planar dot(l, k)", {poly()}, [](auto a, auto b) { return pl::dot(a, b); }, L, L);
   t.row("planar antidot(p, q)", {poly()}, [](auto a, auto b) { return pl::antidot(a, b); }, P, P);
-  t.row("planar right_complement(p)", {exact()}, [](auto a) { return pl::right_complement(a); }, P);
-  t.row("planar left_complement(l)", {exact()}, [](auto a) { return pl::left_complement(a); }, L);
-  t.row("planar antireverse(Q)", {exact()}, [](auto a) { return pl::antireverse(a); }, Q);
-  t.row("planar bulk(l)", {exact()}, [](auto a) { return pl::bulk(a); }, L);
-  t.row("planar weight(F)", {exact()}, [](auto a) { return pl::weight(a); }, F);
-  t.row("planar weight_dual(l)", {exact()}, [](auto a) { return pl::weight_dual(a); }, L);
-  t.row("planar attitude(l)", {exact()}, [](auto a) { return pl::attitude(a); }, L);
-  t.row("planar bulk_norm(p)", {scaled()}, [](auto a) { return pl::bulk_norm(a); }, P);
-  t.row("planar weight_norm(l)", {scaled()}, [](auto a) { return pl::weight_norm(a); }, L);
+  t.row("planar right_complement(p)", {at_any_scale()}, [](auto a) { return pl::right_complement(a); }, P);
+  t.row("planar left_complement(l)", {at_any_scale()}, [](auto a) { return pl::left_complement(a); }, L);
+  t.row("planar antireverse(Q)", {at_any_scale()}, [](auto a) { return pl::antireverse(a); }, Q);
+  t.row("planar bulk(l)", {at_any_scale()}, [](auto a) { return pl::bulk(a); }, L);
+  t.row("planar weight(F)", {at_any_scale()}, [](auto a) { return pl::weight(a); }, F);
+  t.row("planar weight_dual(l)", {at_any_scale()}, [](auto a) { return pl::weight_dual(a); }, L);
+  t.row("planar attitude(l)", {at_any_scale()}, [](auto a) { return pl::attitude(a); }, L);
+  t.row("planar bulk_norm(p)", {at_any_scale()}, [](auto a) { return pl::bulk_norm(a); }, P);
+  t.row("planar weight_norm(l)", {at_any_scale()}, [](auto a) { return pl::weight_norm(a); }, L);
   t.row("planar unitize(p)", {weighted("zero weight")}, [](auto a) { return pl::unitize(a); }, P);
   t.row("planar unitize(l)", {weighted("zero weight")}, [](auto a) { return pl::unitize(a); }, L);
   t.row("planar weight_contraction(l, k)", {poly()}, [](auto a, auto b) { return pl::weight_contraction(a, b); }, L, L);
@@ -109,10 +95,10 @@ TEST_CASE("sweep: bad inputs through every public 2D function", "[sweep][2d]") {
   const expectations angle_arg = expectations().set({C::denormal, C::tiny}, {sweep::value}).set(C::huge, {sweep::finite});
   t.row("planar motor::rotation(center, angle)", {weighted("the center has zero weight"), angle_arg},
         [](auto c, auto s) { return pl::motor<decltype(s)>::rotation(c, s); }, P, S);
-  t.row("planar motor::translation(x, y)", {exact()}, [](auto s) { return pl::motor<decltype(s)>::translation(s, -2 * s); }, S);
+  t.row("planar motor::translation(x, y)", {at_any_scale()}, [](auto s) { return pl::motor<decltype(s)>::translation(s, -2 * s); }, S);
   t.row("planar flector::reflection(l)", {weighted("the mirror has zero weight")},
         [](auto l) { return pl::flector<rga::scalar_of<decltype(l)>>::reflection(l); }, L);
-  t.row("planar flector::transflection(l, d)", {weighted("the mirror has zero weight"), exact()},
+  t.row("planar flector::transflection(l, d)", {weighted("the mirror has zero weight"), at_any_scale()},
         [](auto l, auto d) { return pl::flector<decltype(d)>::transflection(l, d); }, L, S);
   t.row("planar motor_from_lines(l, k)", {poly()}, [](auto a, auto b) { return pl::motor_from_lines(a, b); }, L, L);
   t.row("planar motor_from_points(q, p)", {poly()}, [](auto a, auto b) { return pl::motor_from_points(a, b); }, P, P);

@@ -11,17 +11,12 @@ using namespace rga;
 using sweep::expect;
 using sweep::expectations;
 using sweep::ld;
+using sweep::members;
+using namespace sweep::presets;
 using sweep::refuses;
 using C = sweep::cls;
 
 namespace {
-
-template <class V>
-std::vector<ld> members(const V& v) {
-  std::vector<ld> c;
-  for_each_component(v, [&](auto, auto, ld x) { c.push_back(x); });
-  return c;
-}
 
 const point<ld> p1(1.5L, -2, 0.5L, 1), p2(-0.5L, 1, 2, 1.25L), p3(2, 0.25L, -1, 1), p4(0.5L, 0.5L, 3, 1);
 const line<ld> l1 = wedge(p1, p2), l2 = wedge(p3, p4);
@@ -83,26 +78,6 @@ const auto M = sweep::make_arg(
     },
     true);
 
-// Presets. Products and other polynomials: every finite input gives a finite value (huge ones
-// may overflow); exact maps (complements, reverses, bulk, weight, duals) move and negate
-// components, so extreme scales give the value too.
-expectations poly() { return {}; }
-expectations exact() { return expectations().set({C::denormal, C::tiny, C::huge}, {sweep::value}); }
-// Norms and everything that unitizes: right at every scale (core/scaling.hpp), so extreme
-// scales give the long double value.
-expectations scaled() { return expectations().set({C::denormal, C::tiny, C::huge}, {sweep::value}); }
-// distance and angle: magnitudes, compared by value() at extreme scales.
-expectations measured() { return expectations().set({C::denormal, C::tiny, C::huge}, {sweep::measure}); }
-expectations weighted(const char* reason) {
-  return scaled().set({C::pzero, C::nzero, C::at_infinity}, refuses(reason));
-}
-// The operator of transform: unit by precondition (rigid3/unit.hpp), refused by name; ±Inf is
-// refused or gives a non-finite result (the default).
-expectations unit_operator() {
-  return expectations().set({C::pzero, C::nzero, C::at_infinity, C::denormal, C::tiny, C::huge},
-                            refuses("is not unit"));
-}
-
 const char* const zero_weight = "zero weight";
 
 }  // namespace
@@ -123,22 +98,22 @@ TEST_CASE("sweep: bad inputs through every public 3D function", "[sweep][3d]") {
   t.row("dot(p, q)", {poly()}, [](auto a, auto b) { return dot(a, b); }, P, P);
   t.row("antidot(l, k)", {poly()}, [](auto a, auto b) { return antidot(a, b); }, L, L);
   // unary maps
-  t.row("right_complement(p)", {exact()}, [](auto a) { return right_complement(a); }, P);
-  t.row("left_complement(l)", {exact()}, [](auto a) { return left_complement(a); }, L);
-  t.row("reverse(Q)", {exact()}, [](auto a) { return reverse(a); }, Q);
-  t.row("antireverse(F)", {exact()}, [](auto a) { return antireverse(a); }, F);
-  t.row("bulk(l)", {exact()}, [](auto a) { return bulk(a); }, L);
-  t.row("weight(g)", {exact()}, [](auto a) { return weight(a); }, G);
-  t.row("bulk_dual(g)", {exact()}, [](auto a) { return bulk_dual(a); }, G);
-  t.row("weight_dual(l)", {exact()}, [](auto a) { return weight_dual(a); }, L);
-  t.row("left_bulk_dual(p)", {exact()}, [](auto a) { return left_bulk_dual(a); }, P);
-  t.row("left_weight_dual(Q)", {exact()}, [](auto a) { return left_weight_dual(a); }, Q);
-  t.row("attitude(l)", {exact()}, [](auto a) { return attitude(a); }, L);
-  t.row("attitude(g)", {exact()}, [](auto a) { return attitude(a); }, G);
+  t.row("right_complement(p)", {at_any_scale()}, [](auto a) { return right_complement(a); }, P);
+  t.row("left_complement(l)", {at_any_scale()}, [](auto a) { return left_complement(a); }, L);
+  t.row("reverse(Q)", {at_any_scale()}, [](auto a) { return reverse(a); }, Q);
+  t.row("antireverse(F)", {at_any_scale()}, [](auto a) { return antireverse(a); }, F);
+  t.row("bulk(l)", {at_any_scale()}, [](auto a) { return bulk(a); }, L);
+  t.row("weight(g)", {at_any_scale()}, [](auto a) { return weight(a); }, G);
+  t.row("bulk_dual(g)", {at_any_scale()}, [](auto a) { return bulk_dual(a); }, G);
+  t.row("weight_dual(l)", {at_any_scale()}, [](auto a) { return weight_dual(a); }, L);
+  t.row("left_bulk_dual(p)", {at_any_scale()}, [](auto a) { return left_bulk_dual(a); }, P);
+  t.row("left_weight_dual(Q)", {at_any_scale()}, [](auto a) { return left_weight_dual(a); }, Q);
+  t.row("attitude(l)", {at_any_scale()}, [](auto a) { return attitude(a); }, L);
+  t.row("attitude(g)", {at_any_scale()}, [](auto a) { return attitude(a); }, G);
   // norms
-  t.row("bulk_norm(l)", {scaled()}, [](auto a) { return bulk_norm(a); }, L);
-  t.row("weight_norm(g)", {scaled()}, [](auto a) { return weight_norm(a); }, G);
-  t.row("geometric_norm(p)", {scaled()}, [](auto a) { return geometric_norm(a); }, P);
+  t.row("bulk_norm(l)", {at_any_scale()}, [](auto a) { return bulk_norm(a); }, L);
+  t.row("weight_norm(g)", {at_any_scale()}, [](auto a) { return weight_norm(a); }, G);
+  t.row("geometric_norm(p)", {at_any_scale()}, [](auto a) { return geometric_norm(a); }, P);
   t.row("bulk_norm_squared(Q)", {poly()}, [](auto a) { return bulk_norm_squared(a); }, Q);
   t.row("weight_norm_squared(l)", {poly()}, [](auto a) { return weight_norm_squared(a); }, L);
   t.row("unitize(p)", {weighted(zero_weight)}, [](auto a) { return unitize(a); }, P);
@@ -169,7 +144,7 @@ TEST_CASE("sweep: bad inputs through every public 3D function", "[sweep][3d]") {
   const expectations angle_arg = expectations().set({C::denormal, C::tiny}, {sweep::value}).set(C::huge, {sweep::finite});
   t.row("motor::rotation(axis, angle)", {weighted(axis_zero), angle_arg},
         [](auto a, auto s) { return motor<decltype(s)>::rotation(a, s); }, L, S);
-  t.row("motor::translation(x, y, z)", {exact()}, [](auto s) { return motor<decltype(s)>::translation(s, 2 * s, -s); }, S);
+  t.row("motor::translation(x, y, z)", {at_any_scale()}, [](auto s) { return motor<decltype(s)>::translation(s, 2 * s, -s); }, S);
   t.row("motor::screw(axis, angle, d)", {weighted(axis_zero), angle_arg},
         [](auto a, auto s) { return motor<decltype(s)>::screw(a, s, decltype(s)(0.7)); }, L, S);
   t.row("motor_from_planes(h, g)", {poly()}, [](auto a, auto b) { return motor_from_planes(a, b); }, G, G);

@@ -95,6 +95,10 @@ using rga::weight_expansion;
 using rga::inverse;
 using rga::make_sandwich_operator;
 using rga::sandwich;
+// mixed scalars of interpolate, blend, line_to_line (ops/mixed_scalars.hpp)
+using rga::blend;
+using rga::interpolate;
+using rga::line_to_line;
 
 // The exomorphism of a 3×3 matrix on (x, y, w) and the metric ones, for rigid2 (ops/matrix.hpp).
 template <class T>

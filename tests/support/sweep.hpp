@@ -73,6 +73,23 @@ struct expectations {
   }
 };
 
+// Presets of the rows (test_sweep_3d.cpp, test_sweep_2d.cpp). Products and other polynomials:
+// every finite input gives a finite value (huge ones may overflow). Exact maps (complements,
+// reverses, bulk, weight, duals) move and negate components, and norms and everything that
+// unitizes are right at every scale (core/scaling.hpp): extreme scales give the long double
+// value. distance and angle are magnitudes, compared by value() at extreme scales. A transform's
+// operator is unit by precondition (rigid3/unit.hpp), refused by name; ±Inf is refused or gives a
+// non-finite result (the default).
+namespace presets {
+inline expectations poly() { return {}; }
+inline expectations at_any_scale() { return expectations().set({denormal, tiny, huge}, {value}); }
+inline expectations measured() { return expectations().set({denormal, tiny, huge}, {measure}); }
+inline expectations weighted(const char* reason) { return at_any_scale().set({pzero, nzero, at_infinity}, refuses(reason)); }
+inline expectations unit_operator() {
+  return expectations().set({pzero, nzero, at_infinity, denormal, tiny, huge}, refuses("is not unit"));
+}
+}  // namespace presets
+
 // ---- inputs --------------------------------------------------------------------------------
 
 template <class T>
@@ -365,5 +382,13 @@ struct table {
     return out;
   }
 };
+
+// The components of a value in storage order, widened: the arguments' ordinary values.
+template <class V>
+std::vector<ld> members(const V& v) {
+  std::vector<ld> c;
+  rga::for_each_component(v, [&](auto, auto, ld x) { c.push_back(x); });
+  return c;
+}
 
 }  // namespace sweep

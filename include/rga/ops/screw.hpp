@@ -70,9 +70,10 @@
 #include "../core/products.hpp"
 #include "../rigid3/motion.hpp"
 #include "../rigid3/types.hpp"
+#include "../core/tolerance.hpp"
+#include "mixed_scalars.hpp"
 #include "norm.hpp"
 #include "transform.hpp"
-#include "../core/tolerance.hpp"
 
 namespace rga {
 
@@ -401,28 +402,6 @@ template <class T>
   }
 }
 
-// Mixed scalars (a float motor with a double one, ...): the common scalar type (common_scalar_t),
-// the parameter t taken in it; the operands are converted first (a widening conversion).
-// Preconditions: those of the single-type overloads above.
-template <class A, class B>
-  requires(!std::is_same_v<A, B>)
-[[nodiscard]] constexpr motor<common_scalar_t<A, B>> interpolate(const motor<A>& q1, const motor<B>& q2,
-                                                   std::type_identity_t<common_scalar_t<A, B>> t) {
-  using T = common_scalar_t<A, B>;
-  return interpolate<T>(motor<T>(q1), motor<T>(q2), t);
-}
-template <class A, class B>
-  requires(!std::is_same_v<A, B>)
-[[nodiscard]] constexpr motor<common_scalar_t<A, B>> blend(const motor<A>& q1, const motor<B>& q2,
-                                             std::type_identity_t<common_scalar_t<A, B>> t) {
-  using T = common_scalar_t<A, B>;
-  return blend<T>(motor<T>(q1), motor<T>(q2), t);
-}
-template <class A, class B>
-  requires(!std::is_same_v<A, B>)
-[[nodiscard]] constexpr motor<common_scalar_t<A, B>> line_to_line(const line<A>& k, const line<B>& l) {
-  using T = common_scalar_t<A, B>;
-  return line_to_line<T>(line<T>(k), line<T>(l));
-}
+// Mixed scalars (interpolate, blend, line_to_line of a float and a double value): ops/mixed_scalars.hpp.
 
 }  // namespace rga
