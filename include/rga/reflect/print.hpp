@@ -60,25 +60,34 @@ void print_term(std::basic_ostream<char, Traits>& os, const T& c, std::string_vi
   num.width(0);
   bool negative = c < T(0);
   num << (negative ? T(-c) : c);
-  std::basic_string<char, Traits> n = std::move(buffer.text);
+  // Read in place (a view): a moved or erased std::string here trips g++ 12's false
+  // -Wmaybe-uninitialized at -O3.
+  std::basic_string_view<char, Traits> n(buffer.text.data(), buffer.text.size());
   // A NaN with its sign bit set formats as "-nan": the sign goes where the other signs go.
-  if (!negative && !n.empty() && n[0] == '-') {
+  if (!negative && !n.empty() && n.front() == '-') {
     negative = true;
-    n.erase(0, 1);
+    n.remove_prefix(1);
   }
-  if (needs_parentheses(std::string_view(n.data(), n.size()))) n = "(" + n + ")";
+  const bool parenthesized = needs_parentheses(std::string_view(n.data(), n.size()));
   if (first)
     os << (negative ? "-" : "");
   else
     os << (negative ? " - " : " + ");
+  const auto number = [&] {
+    if (parenthesized) os << '(';
+    os << n;
+    if (parenthesized) os << ')';
+  };
   // A space between the coefficient and its blade, so that 2.5 e1 never reads as 25: an
   // exponent stays inside its number (1e-07 e41), and a unit coefficient is the blade alone.
-  if (blade == "1")
-    os << n;
-  else if (n == "1")
+  if (blade == "1") {
+    number();
+  } else if (!parenthesized && n.size() == 1 && n.front() == '1') {
     os << blade;
-  else
-    os << n << ' ' << blade;
+  } else {
+    number();
+    os << ' ' << blade;
+  }
 }
 }  // namespace detail
 
