@@ -146,8 +146,9 @@ template <value X>
   return coefficient<scalar_index<algebra_of<X>>>(dot(x, x));
 }
 
-// max |c| over the components of x (used in constant evaluation only, where a square that
-// overflows is a compile error rather than ∞).
+// max |c| over the components of x (NaN skipped): in constant evaluation, where a square that
+// overflows is a compile error rather than ∞, and for the quantization of a subnormal motor
+// (ops/screw.hpp, constrained_parts).
 template <value X>
 [[nodiscard]] constexpr scalar_of<X> max_abs(const X& x) {
   using T = scalar_of<X>;

@@ -60,7 +60,6 @@
 // ------------------------------------------------------------------------------------------
 #pragma once
 
-#include <initializer_list>
 #include <limits>
 #include <type_traits>
 
@@ -189,8 +188,7 @@ template <bool Principal, class T>
       // A motor of subnormal scale holds fewer bits than T: its constraint rounds in proportion.
       T slack(0);
       if constexpr (std::numeric_limits<T>::has_denorm == std::denorm_present) {
-        T big(0);
-        for (const T& x : {q.vx, q.vy, q.vz, q.vw, q.mx, q.my, q.mz, q.mw}) big = math::abs(x) > big ? math::abs(x) : big;
+        const T big = rga::detail::max_abs(q);
         if (big > T(0) && big < std::numeric_limits<T>::min() / std::numeric_limits<T>::epsilon())
           slack = T(64) * std::numeric_limits<T>::denorm_min() / big;
       }
