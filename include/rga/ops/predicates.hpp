@@ -632,6 +632,109 @@ template <class P, class Q0, class... Q>
   return translated_filter_of<translated_of<P, Q0, Q...>>(difference(q0, p), difference(q, p)...);
 }
 
+// The translated filter on points stored as [x y (z) w] (named points, basic_multivector of the
+// point shape): the same chain as translated_of (the 3×3 or 2×2 determinant of the differences,
+// each minor a sum of two terms, then a sum of three), written on vector registers: whole points
+// subtracted at once, |·| and max over all lanes, in 3D the cross product by lane permutes (AVX)
+// or in scalars (SSE2). Its roundings are the ones translated_of's bound counts (the same terms
+// per slot, sums of the same length in another order: the γ_m bound holds for any order of a
+// recursive sum, and FMA contraction only removes roundings), so translated_bound applies; the
+// w lanes are 1 − 1 = 0 on unit-weight points and change neither M nor the value. The value is
+// in the antiscalar's orientation (its sign is orientation's: det[p; q; r; s] = −det[q − p; …]
+// in 3D, det[p; q; r] = det[q − p; r − p] in 2D).
+template <class P>
+[[nodiscard]] consteval bool packed_layout() {
+  using A = algebra_of<P>;
+  if constexpr (!std::is_same_v<scalar_of<P>, double> || (A::dim != 3 && A::dim != 4)) {
+    return false;
+  } else {
+    constexpr shape_t s = shape_of<P>;
+    if (shape_size(s) != A::dim) return false;
+    for (std::size_t k = 0; k < A::dim; ++k)
+      if (A::basis.blades[blades_of<s>.b[k]].mask != (1u << k)) return false;  // e1 e2 (e3) e_n, in order
+    return true;
+  }
+}
+// Whether the coordinates of p are adjacent in slot order (folded at compile time for named types).
+template <class P>
+[[nodiscard]] RGA_ALWAYS_INLINE bool adjacent_slots(const P& p) {
+  const auto s = slot_pointers(p);
+  bool adjacent = true;
+  for (std::size_t k = 1; k < shape_size(shape_of<P>); ++k) adjacent = adjacent && s.p[k] == s.p[0] + k;
+  return adjacent;
+}
+#if defined(__SSE2__)
+inline constexpr bool packed_kernels = true;
+[[nodiscard]] RGA_ALWAYS_INLINE double_pair load_pair(const double* p) {
+  double_pair v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return v;
+}
+[[nodiscard]] RGA_ALWAYS_INLINE double max_lanes(double_pair v) { return larger(v[0], v[1]); }
+#if defined(__AVX__)
+typedef double double_quad __attribute__((vector_size(32)));
+[[nodiscard]] RGA_ALWAYS_INLINE double_quad load_quad(const double* p) {
+  double_quad v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return v;
+}
+[[nodiscard]] RGA_ALWAYS_INLINE double_quad abs_quad(double_quad v) {
+  typedef long long bits_quad __attribute__((vector_size(32)));
+  const bits_quad mask = {0x7fffffffffffffffLL, 0x7fffffffffffffffLL, 0x7fffffffffffffffLL, 0x7fffffffffffffffLL};
+  return reinterpret_cast<double_quad>(reinterpret_cast<bits_quad>(v) & mask);
+}
+[[nodiscard]] RGA_ALWAYS_INLINE double_quad max_quad(double_quad a, double_quad b) {
+  return __builtin_ia32_maxpd256(a, b);
+}
+#endif
+// 3D: p, q, r, s point to [x y z w] each.
+template <class T>
+[[nodiscard]] RGA_ALWAYS_INLINE translated_filter packed_filter(const double* p, const double* q, const double* r,
+                                                                const double* s) {
+#if defined(__AVX__)
+  const double_quad o = load_quad(p), a = load_quad(q) - o, b = load_quad(r) - o, c = load_quad(s) - o;
+  const double_quad mq = max_quad(max_quad(abs_quad(a), abs_quad(b)), abs_quad(c));
+  const double m = max_lanes(max_pair(double_pair{mq[0], mq[1]}, double_pair{mq[2], mq[3]}));
+  // c × b = c.yzx b.zxy − c.zxy b.yzx, then a · (c × b) = −det[a; b; c] = det[p; q; r; s].
+  const double_quad x = __builtin_shufflevector(c, c, 1, 2, 0, 3) * __builtin_shufflevector(b, b, 2, 0, 1, 3) -
+                        __builtin_shufflevector(c, c, 2, 0, 1, 3) * __builtin_shufflevector(b, b, 1, 2, 0, 3);
+  const double_quad t = a * x;
+  const double_pair h = double_pair{t[0], t[1]} + double_pair{t[2], t[3]};
+  const double det = h[0] + h[1];
+#else
+  const double_pair oxy = load_pair(p), ozw = load_pair(p + 2);
+  const double_pair axy = load_pair(q) - oxy, azw = load_pair(q + 2) - ozw, bxy = load_pair(r) - oxy,
+                    bzw = load_pair(r + 2) - ozw, cxy = load_pair(s) - oxy, czw = load_pair(s + 2) - ozw;
+  const double m = max_lanes(max_pair(max_pair(max_pair(abs_pair(axy), abs_pair(bxy)), abs_pair(cxy)),
+                                      max_pair(max_pair(abs_pair(azw), abs_pair(bzw)), abs_pair(czw))));
+  const double det = axy[0] * (cxy[1] * bzw[0] - czw[0] * bxy[1]) + axy[1] * (czw[0] * bxy[0] - cxy[0] * bzw[0]) +
+                     azw[0] * (cxy[0] * bxy[1] - cxy[1] * bxy[0]);
+#endif
+  return {det, m, __builtin_fabs(det) > translated_bound<T>(m)};
+}
+// 2D: p, q, r point to [x y w] each.
+template <class T>
+[[nodiscard]] RGA_ALWAYS_INLINE translated_filter packed_filter(const double* p, const double* q, const double* r) {
+  const double_pair o = load_pair(p), a = load_pair(q) - o, b = load_pair(r) - o;
+  const double m = max_lanes(max_pair(abs_pair(a), abs_pair(b)));
+  const double det = a[0] * b[1] - a[1] * b[0];
+  return {det, m, __builtin_fabs(det) > translated_bound<T>(m)};
+}
+#else
+inline constexpr bool packed_kernels = false;
+#endif
+// The translated filter of unit-weight points p, q…, in the antiscalar's orientation.
+template <class P, class... Q>
+[[nodiscard]] RGA_ALWAYS_INLINE translated_filter orientation_filter(const P& p, const Q&... q) {
+  using T = translated_of<P, Q...>;
+  if constexpr (packed_kernels && packed_layout<P>() && (packed_layout<Q>() && ...)) {
+    if ((adjacent_slots(p) && ... && adjacent_slots(q)))
+      return packed_filter<T>(slot_pointers(p).p[0], slot_pointers(q).p[0]...);
+  }
+  const auto t = filter_translated(p, q...);
+  return {T::to_antiscalar * t.value, t.m, t.decided};
+}
+
 // Whether x is an integer, for |x| ≤ 2^50 (else false): x + 1.5·2^52 lies in [2^52, 2^53), where
 // the doubles are the integers, so it rounds to n + 1.5·2^52 with n the nearest integer to x, and
 // subtracting 1.5·2^52 again gives n exactly (round to nearest; no multiplication to contract).
@@ -748,11 +851,11 @@ template <class P, class... Q>
   (check_same_algebra<P, Q>(), ...);
   using namespace detail::predicate;
   // Inline: the translated filter (unit weights); out of line: everything else.
-  const bool unit = (weight_not_one(to_double(p)) | ... | weight_not_one(to_double(q))) == 0;
+  const bool unit = ((weight_not_one(to_double(p)) == 0) && ... && (weight_not_one(to_double(q)) == 0));
   if (unit) {
-    const auto t = filter_translated(to_double(p), to_double(q)...);
+    const auto t = orientation_filter(to_double(p), to_double(q)...);
     if (t.decided) [[likely]]
-      return decided_translated_sign<translated_of<P, Q...>>(t.value);
+      return static_cast<int>(2 * (std::bit_cast<std::int64_t>(t.value) >> 63) + 1);
   }
   return orientation_slow(unit, to_double(p), to_double(q)...);
 }
