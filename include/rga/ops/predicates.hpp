@@ -642,6 +642,12 @@ template <class P, class Q0, class... Q>
 // w lanes are 1 − 1 = 0 on unit-weight points and change neither M nor the value. The value is
 // in the antiscalar's orientation (its sign is orientation's: det[p; q; r; s] = −det[q − p; …]
 // in 3D, det[p; q; r] = det[q − p; r − p] in 2D).
+// Value (in the antiscalar's orientation: its sign is orientation's), the bound it was tested
+// against, and whether |value| > bound.
+struct oriented_filter {
+  double value, bound;
+  bool decided;
+};
 template <class P>
 [[nodiscard]] consteval bool packed_layout() {
   using A = algebra_of<P>;
@@ -689,8 +695,8 @@ typedef double double_quad __attribute__((vector_size(32)));
 #endif
 // 3D: p, q, r, s point to [x y z w] each.
 template <class T>
-[[nodiscard]] RGA_ALWAYS_INLINE translated_filter packed_filter(const double* p, const double* q, const double* r,
-                                                                const double* s) {
+[[nodiscard]] RGA_ALWAYS_INLINE oriented_filter packed_filter(const double* p, const double* q, const double* r,
+                                                              const double* s) {
 #if defined(__AVX__)
   const double_quad o = load_quad(p), a = load_quad(q) - o, b = load_quad(r) - o, c = load_quad(s) - o;
   const double_quad mq = max_quad(max_quad(abs_quad(a), abs_quad(b)), abs_quad(c));
@@ -710,29 +716,35 @@ template <class T>
   const double det = axy[0] * (cxy[1] * bzw[0] - czw[0] * bxy[1]) + axy[1] * (czw[0] * bxy[0] - cxy[0] * bzw[0]) +
                      azw[0] * (cxy[0] * bxy[1] - cxy[1] * bxy[0]);
 #endif
-  return {det, m, __builtin_fabs(det) > translated_bound<T>(m)};
+  const double bound = translated_bound<T>(m);
+  return {det, bound, __builtin_fabs(det) > bound};
 }
-// 2D: p, q, r point to [x y w] each.
+// 2D: p, q, r point to [x y w] each. M² = max fl(x²) = fl(M²) (rounding is monotonic) in place
+// of |·| and max: the bound fl(fl(K·M²)·C/K) + S is translated_bound's for degree 2.
 template <class T>
-[[nodiscard]] RGA_ALWAYS_INLINE translated_filter packed_filter(const double* p, const double* q, const double* r) {
+[[nodiscard]] RGA_ALWAYS_INLINE oriented_filter packed_filter(const double* p, const double* q, const double* r) {
+  static_assert(T::degree == 2);
   const double_pair o = load_pair(p), a = load_pair(q) - o, b = load_pair(r) - o;
-  const double m = max_lanes(max_pair(abs_pair(a), abs_pair(b)));
-  const double det = a[0] * b[1] - a[1] * b[0];
-  return {det, m, __builtin_fabs(det) > translated_bound<T>(m)};
+  const double m2 = max_lanes(max_pair(a * a, b * b));
+  const double_pair c = a * __builtin_shufflevector(b, b, 1, 0);  // [a.x b.y, a.y b.x]
+  const double det = c[0] - c[1];
+  constexpr double k = pow2(T::data.log_largest);
+  const double bound = (m2 * k) * (T::data.bound[0] / k) + pow2(-1060);
+  return {det, bound, __builtin_fabs(det) > bound};
 }
 #else
 inline constexpr bool packed_kernels = false;
 #endif
 // The translated filter of unit-weight points p, q…, in the antiscalar's orientation.
 template <class P, class... Q>
-[[nodiscard]] RGA_ALWAYS_INLINE translated_filter orientation_filter(const P& p, const Q&... q) {
+[[nodiscard]] RGA_ALWAYS_INLINE oriented_filter orientation_filter(const P& p, const Q&... q) {
   using T = translated_of<P, Q...>;
   if constexpr (packed_kernels && packed_layout<P>() && (packed_layout<Q>() && ...)) {
     if ((adjacent_slots(p) && ... && adjacent_slots(q)))
       return packed_filter<T>(slot_pointers(p).p[0], slot_pointers(q).p[0]...);
   }
   const auto t = filter_translated(p, q...);
-  return {T::to_antiscalar * t.value, t.m, t.decided};
+  return {T::to_antiscalar * t.value, translated_bound<T>(t.m), t.decided};
 }
 
 // Whether x is an integer, for |x| ≤ 2^50 (else false): x + 1.5·2^52 lies in [2^52, 2^53), where
@@ -852,12 +864,13 @@ template <class P, class... Q>
   using namespace detail::predicate;
   // Inline: the translated filter (unit weights); out of line: everything else.
   const bool unit = ((weight_not_one(to_double(p)) == 0) && ... && (weight_not_one(to_double(q)) == 0));
-  if (unit) {
+  if (unit) [[likely]] {
     const auto t = orientation_filter(to_double(p), to_double(q)...);
     if (t.decided) [[likely]]
       return static_cast<int>(2 * (std::bit_cast<std::int64_t>(t.value) >> 63) + 1);
+    return orientation_slow(true, to_double(p), to_double(q)...);
   }
-  return orientation_slow(unit, to_double(p), to_double(q)...);
+  return orientation_slow(false, to_double(p), to_double(q)...);
 }
 
 // passing(k, l): the sign of the scalar k ∨ l of two lines of the 3D algebra: 0 iff they are
