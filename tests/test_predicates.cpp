@@ -211,8 +211,8 @@ using orient_poly = pd::polynomial<rga::rigid3, point_shape, pd::step<rga::ops::
 // Over the configurations: the largest |computed − exact| / bound of the filter of orientation
 // (only where the filter applies), and the number of inputs where the error exceeds bound · scale.
 struct bound_check {
-  double worst = 0, worst2 = 0, worst3 = 0;  // the double, double-double and translated evaluation
-  std::size_t violations = 0, violations2 = 0, violations3 = 0, checked = 0, translated = 0;
+  double worst = 0, worst2 = 0, worst3 = 0, worst4 = 0;  // double, double-double, translated, packed
+  std::size_t violations = 0, violations2 = 0, violations3 = 0, violations4 = 0, checked = 0, translated = 0;
 };
 constexpr rga::shape_t direction_shape = pd::direction_shape<point<double>>;
 using translated_poly = pd::translated<rga::rigid3, direction_shape, pd::step<rga::ops::wedge, direction_shape>,
@@ -264,6 +264,14 @@ bound_check check_orientation_bound(double scale, double scale2, std::size_t cou
         if (err3 > bound3 * Q(scale)) ++r.violations3;
         ++r.translated;
       }
+      {
+        // orientation's own first filter (the packed kernel on point<double>): its value against
+        // det[p; q; r; s] and the bound it tested against.
+        const auto o = pd::orientation_filter(p0, pt<double>(c[1]), pt<double>(c[2]), pt<double>(c[3]));
+        const Q err4 = abs(Q(o.value) - exact);
+        r.worst4 = std::max(r.worst4, static_cast<double>(err4 / Q(o.bound)));
+        if (err4 > Q(o.bound) * Q(scale)) ++r.violations4;
+      }
     }
   }
   return r;
@@ -283,6 +291,8 @@ TEST_CASE("the filter's bound holds: |double evaluation - exact| <= C·M1·M2·M
               translated_poly::data.bound[0], r.worst3, r.translated);
   CHECK(r.translated > cases / 8);
   CHECK(r.violations3 == 0);
+  std::printf("orientation's packed filter: worst |error| / bound = %.4g\n", r.worst4);
+  CHECK(r.violations4 == 0);
   // The derived constant: 24 terms of degree 4 (the 4×4 determinant), C a few times 24·u·(terms).
   STATIC_REQUIRE(orient_poly::data.count == 24);
   STATIC_REQUIRE(orient_poly::data.bound[0] > 24 * 0x1p-53);
@@ -295,11 +305,13 @@ TEST_CASE("the filter's bound holds: |double evaluation - exact| <= C·M1·M2·M
 // the bound of the exact value, and orientation's sign is exact everywhere.
 TEST_CASE("the translated filter's bound holds without a range test: tiny, subnormal and huge points") {
   STATIC_REQUIRE(translated_poly::data.log_largest == 4);  // K = 16 ≥ 2 · 6(1 + γ): docs/predicates.md
+  STATIC_REQUIRE(pd::packed_layout<point<double>>());  // orientation on point<double> runs the packed kernel
   configurations<4, 4> gen(43, 3);
   const double scales[] = {0x1p-290, 0x1p-300, 0x1p-340, 0x1p-350, 0x1p-353, 0x1p-356, 0x1p-360, 0x1p-1000,
                            0x1p-1070, 0x1p330, 0x1p338, 0x1p339, 0x1p340, 0x1.6p340, 0x1p341, 0x1.4p341, 0x1p400,
                            0x1p1000};
   std::size_t decided_tiny = 0, decided_huge = 0, undecided_huge = 0, violations = 0, wrong = 0, total = 0;
+  std::size_t packed_tiny = 0, packed_huge = 0;
   for (std::size_t n = 0; n < cases / 10; ++n) {
     const double scale = scales[n % std::size(scales)];
     std::array<coords<4>, 4> c;
@@ -315,6 +327,12 @@ TEST_CASE("the translated filter's bound holds without a range test: tiny, subno
       for (std::size_t j = 1; j < 4; ++j)
         for (std::size_t i = 0; i < 3; ++i) c[j][i] = gen.uniform(-1, 1) < 0 ? -scale : scale;
     }
+    if (n % 4 == 3) {  // one of q, r, s far from the other three (close together): M is its difference
+      const std::size_t far = 1 + (n / 4) % 3;
+      for (std::size_t j = 1; j < 4; ++j)
+        if (j != far)
+          for (std::size_t i = 0; i < 3; ++i) c[j][i] = c[0][i] + gen.uniform(-1, 1) * scale * 0x1p-20;
+    }
     const int want = ref_orientation(c);
     ++total;
     if (rga::orientation(pt<double>(c[0]), pt<double>(c[1]), pt<double>(c[2]), pt<double>(c[3])) != want) ++wrong;
@@ -322,6 +340,17 @@ TEST_CASE("the translated filter's bound holds without a range test: tiny, subno
     const auto d1 = pd::difference(pt<double>(c[1]), p0), d2 = pd::difference(pt<double>(c[2]), p0),
                d3 = pd::difference(pt<double>(c[3]), p0);
     const auto f = pd::translated_filter_of<translated_poly>(d1, d2, d3);
+    // orientation's own first filter (the packed kernel) decides only where its value is finite
+    // and within its bound of the exact value.
+    const auto o = pd::orientation_filter(p0, pt<double>(c[1]), pt<double>(c[2]), pt<double>(c[3]));
+    if (o.decided) {
+      int t0 = 0, t1 = 0, t2 = 0, t3 = 0;
+      const auto e0 = exact_integers(c[0], t0), e1 = exact_integers(c[1], t1), e2 = exact_integers(c[2], t2),
+                 e3 = exact_integers(c[3], t3);
+      const Q exact = det4(e0, e1, e2, e3) * pow2(t0 + t1 + t2 + t3);
+      if (!std::isfinite(o.value) || !std::isfinite(o.bound) || abs(Q(o.value) - exact) > Q(o.bound)) ++violations;
+      (scale < 1 ? packed_tiny : packed_huge) += 1;
+    }
     if (!f.decided) {
       undecided_huge += scale > 1;
       continue;
@@ -341,6 +370,8 @@ TEST_CASE("the translated filter's bound holds without a range test: tiny, subno
   CHECK(decided_tiny > total / 20);
   CHECK(decided_huge > total / 40);
   CHECK(undecided_huge > total / 20);
+  CHECK(packed_tiny > total / 20);
+  CHECK(packed_huge > total / 40);
 }
 
 // Integer unit-weight points: the translated value is exact while the differences stay within
@@ -405,6 +436,7 @@ TEST_CASE("a bound too small is caught by the same check") {
   CHECK(r.violations > 0);
   CHECK(r.violations2 > 0);
   CHECK(r.violations3 > 0);
+  CHECK(r.violations4 > 0);
 }
 
 TEST_CASE("sign conventions: Lengyel's wedge, Shewchuk's orient3d, CGAL's orientation") {

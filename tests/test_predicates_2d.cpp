@@ -95,6 +95,88 @@ TEST_CASE("planar side and incident(point, line): exact on 10^5 configurations")
   std::printf("planar side            %zu cases, %zu exactly zero\n", cases, zeros);
 }
 
+// orientation's first filter on unit-weight points (the packed kernel on point<double>: the 2×2
+// determinant of the differences, its bound fl(fl(K·M²)·C/K) + S with M² = max fl(x²)), with no
+// range test: wherever it decides, its value is finite and within the bound of the exact value,
+// at every scale (products underflowing at 2^-540, overflowing near 2^511), far from the origin
+// (rounded differences) and nearly collinear; orientation's sign is exact on all of them. With
+// 1/16 of the bound the same check must fail (the error reaches about a quarter of it here).
+namespace {
+struct planar_filter_check {
+  std::size_t total = 0, wrong = 0, decided = 0, violations = 0, tight = 0, decided_tiny = 0, decided_huge = 0,
+              undecided_huge = 0;
+  double worst = 0;
+};
+planar_filter_check check_planar_filter(std::size_t count, double scale_of_bound) {
+  namespace pd = rga::detail::predicate;
+  static_assert(pd::packed_layout<pl::point<double>>(), "orientation on planar::point<double> runs the packed kernel");
+  configurations<3, 3> gen(53, 2);
+  const double scales[] = {1, 0x1p-500, 0x1p-537, 0x1p-540, 0x1p-560, 0x1p-1000, 0x1p-1070, 0x1p500, 0x1p509,
+                           0x1p510, 0x1.6p510, 0x1p511, 0x1.8p511, 0x1.fp511, 0x1p600, 0x1p1000};
+  planar_filter_check r;
+  for (std::size_t n = 0; n < count; ++n) {
+    const double scale = scales[n % std::size(scales)];
+    std::array<coords<3>, 3> c;
+    for (auto& p : c) p = {gen.uniform(-1, 1) * scale, gen.uniform(-1, 1) * scale, 1};
+    if (n % 3 == 1) {  // far from the origin: the differences round
+      const double ox = gen.uniform(-1e6, 1e6) * scale, oy = gen.uniform(-1e6, 1e6) * scale;
+      for (auto& p : c) p[0] += ox, p[1] += oy;
+    }
+    if (n % 2 == 1) {  // nearly collinear: the first point on the line of the others, rounded
+      const double a = gen.uniform(-3, 3);
+      for (std::size_t i = 0; i < 2; ++i) c[0][i] = c[1][i] + a * (c[2][i] - c[1][i]);
+    }
+    if (n % 7 == 3) {  // differences ±scale: both products as large as they get
+      c[0] = {0, 0, 1};
+      for (std::size_t j = 1; j < 3; ++j)
+        for (std::size_t i = 0; i < 2; ++i) c[j][i] = gen.uniform(-1, 1) < 0 ? -scale : scale;
+    }
+    bool finite = true;
+    for (const auto& p : c) finite = finite && std::isfinite(p[0]) && std::isfinite(p[1]);
+    if (!finite) continue;
+    ++r.total;
+    const int want = ref_orientation(c);
+    if (pl::orientation(pt<double>(c[0]), pt<double>(c[1]), pt<double>(c[2])) != want) ++r.wrong;
+    const auto o = pd::orientation_filter(pt<double>(c[0]), pt<double>(c[1]), pt<double>(c[2]));
+    if (!o.decided) {
+      r.undecided_huge += scale > 1;
+      continue;
+    }
+    ++r.decided;
+    r.decided_tiny += scale < 1;
+    r.decided_huge += scale > 1;
+    int s0 = 0, s1 = 0, s2 = 0;
+    const auto e0 = exact_integers(c[0], s0), e1 = exact_integers(c[1], s1), e2 = exact_integers(c[2], s2);
+    const Q exact = det3(e0, e1, e2) * pow2(s0 + s1 + s2);
+    if (!std::isfinite(o.value) || !std::isfinite(o.bound) || !(o.bound > 0)) {  // S > 0: a decided value is non-zero
+      ++r.violations;
+      continue;
+    }
+    const Q err = abs(Q(o.value) - exact);
+    if (err > Q(o.bound)) ++r.violations;
+    if (err > Q(o.bound) * Q(scale_of_bound)) ++r.tight;
+    r.worst = std::max(r.worst, static_cast<double>(err / Q(o.bound)));
+  }
+  return r;
+}
+}  // namespace
+
+TEST_CASE("planar orientation's first filter: within its bound at every scale, no range test") {
+  const auto r = check_planar_filter(cases / 5, 1);
+  std::printf("planar packed filter: %zu configurations, %zu decided (%zu tiny, %zu huge), %zu huge undecided, "
+              "worst |error| / bound = %.4g\n", r.total, r.decided, r.decided_tiny, r.decided_huge, r.undecided_huge,
+              r.worst);
+  CHECK(r.wrong == 0);
+  CHECK(r.violations == 0);
+  CHECK(r.decided_tiny > r.total / 100);
+  CHECK(r.decided_huge > r.total / 40);
+  CHECK(r.undecided_huge > r.total / 40);
+}
+
+TEST_CASE("planar orientation's first filter: a bound too small is caught by the same check") {
+  CHECK(check_planar_filter(cases / 10, 1.0 / 16).tight > 0);
+}
+
 TEST_CASE("planar sign conventions and points at infinity") {
   const pl::point<double> o{0, 0}, x{1, 0}, y{0, 1};
   CHECK(pl::orientation(o, x, y) == 1);  // counterclockwise: CGAL's LEFT_TURN, orient2d > 0

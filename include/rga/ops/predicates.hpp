@@ -700,13 +700,12 @@ template <class T>
 #if defined(__AVX__)
   const double_quad o = load_quad(p), a = load_quad(q) - o, b = load_quad(r) - o, c = load_quad(s) - o;
   const double_quad mq = max_quad(max_quad(abs_quad(a), abs_quad(b)), abs_quad(c));
-  const double m = max_lanes(max_pair(double_pair{mq[0], mq[1]}, double_pair{mq[2], mq[3]}));
+  const double m = max_lanes(max_pair(__builtin_shufflevector(mq, mq, 0, 1), __builtin_shufflevector(mq, mq, 2, 3)));
   // c × b = c.yzx b.zxy − c.zxy b.yzx, then a · (c × b) = −det[a; b; c] = det[p; q; r; s].
   const double_quad x = __builtin_shufflevector(c, c, 1, 2, 0, 3) * __builtin_shufflevector(b, b, 2, 0, 1, 3) -
                         __builtin_shufflevector(c, c, 2, 0, 1, 3) * __builtin_shufflevector(b, b, 1, 2, 0, 3);
   const double_quad t = a * x;
-  const double_pair h = double_pair{t[0], t[1]} + double_pair{t[2], t[3]};
-  const double det = h[0] + h[1];
+  const double det = (t[0] + t[1]) + t[2];
 #else
   const double_pair oxy = load_pair(p), ozw = load_pair(p + 2);
   const double_pair axy = load_pair(q) - oxy, azw = load_pair(q + 2) - ozw, bxy = load_pair(r) - oxy,
