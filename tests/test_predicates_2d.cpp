@@ -96,11 +96,12 @@ TEST_CASE("planar side and incident(point, line): exact on 10^5 configurations")
 }
 
 // orientation's first filter on unit-weight points (the packed kernel on point<double>: the 2×2
-// determinant of the differences, its bound fl(fl(K·M²)·C/K) + S with M² = max fl(x²)), with no
-// range test: wherever it decides, its value is finite and within the bound of the exact value,
-// at every scale (products underflowing at 2^-540, overflowing near 2^511), far from the origin
-// (rounded differences) and nearly collinear; orientation's sign is exact on all of them. With
-// 1/16 of the bound the same check must fail (the error reaches about a quarter of it here).
+// determinant of the differences, its bound fl(fl(|c0| + |c1|)·4u(1 + 2^-40)) + S from the two
+// products c), with no range test: wherever it decides, its value is finite and within the bound
+// of the exact value, at every scale (products underflowing at 2^-540, overflowing near 2^512),
+// far from the origin (rounded differences) and nearly collinear; orientation's sign is exact on
+// all of them. With 1/16 of the bound the same check must fail (the error reaches about half of
+// it here; with 1/2 of it the first check fails already).
 namespace {
 struct planar_filter_check {
   std::size_t total = 0, wrong = 0, decided = 0, violations = 0, tight = 0, decided_tiny = 0, decided_huge = 0,

@@ -718,17 +718,21 @@ template <class T>
   const double bound = translated_bound<T>(m);
   return {det, bound, __builtin_fabs(det) > bound};
 }
-// 2D: p, q, r point to [x y w] each. M² = max fl(x²) = fl(M²) (rounding is monotonic) in place
-// of |·| and max: the bound fl(fl(K·M²)·C/K) + S is translated_bound's for degree 2.
+// 2D: p, q, r point to [x y w] each. The value fl(c0 − c1), c = fl(a.x b.y), fl(a.y b.x) of the
+// rounded differences a, b; its bound is relative to the products themselves (docs/predicates.md,
+// "The packed kernels"): |value − exact| ≤ 4u(1 + 5u) (|c0| + |c1|) plus 2^-1073 of underflow, so
+// fl(fl(|c0| + |c1|) · 4u(1 + 2^-40)) + S with S = 2^-1060. No K: an overflowing difference,
+// product or sum makes the bound infinite or NaN (not decided), and a finite bound means a finite
+// value (|fl(c0 − c1)| ≤ fl(|c0| + |c1|)).
+inline constexpr double planar_product_bound = 4 * unit_roundoff * (1 + 1.0 / 1099511627776.0);  // 2^-40
 template <class T>
 [[nodiscard]] RGA_ALWAYS_INLINE oriented_filter packed_filter(const double* p, const double* q, const double* r) {
   static_assert(T::degree == 2);
   const double_pair o = load_pair(p), a = load_pair(q) - o, b = load_pair(r) - o;
-  const double m2 = max_lanes(max_pair(a * a, b * b));
   const double_pair c = a * __builtin_shufflevector(b, b, 1, 0);  // [a.x b.y, a.y b.x]
+  const double_pair e = abs_pair(c);
   const double det = c[0] - c[1];
-  constexpr double k = pow2(T::data.log_largest);
-  const double bound = (m2 * k) * (T::data.bound[0] / k) + pow2(-1060);
+  const double bound = (e[0] + e[1]) * planar_product_bound + pow2(-1060);
   return {det, bound, __builtin_fabs(det) > bound};
 }
 #else
