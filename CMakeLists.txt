@@ -91,6 +91,16 @@ foreach(_rga_dir IN ITEMS tests examples verify bench)
   endif()
 endforeach()
 
+# Targets compiled at -O1 whatever the build's flags. scripts/test builds clang's pass at -O0
+# (clang's warnings do not depend on the optimizer, and -O0 halves its compile time) but
+# verify_accuracy evaluates 49 operations on 2000 inputs in 100 digits, minutes at -O0.
+set(RGA_OPTIMIZED_TARGETS "" CACHE STRING "Targets compiled at -O1 regardless of the build's -O level")
+foreach(_rga_target IN LISTS RGA_OPTIMIZED_TARGETS)
+  if(TARGET ${_rga_target})
+    target_compile_options(${_rga_target} PRIVATE -O1)
+  endif()
+endforeach()
+
 # ---------------------------------------------------------------------------
 # Install: headers, exported target rga::rga, package config + version file,
 # pkg-config file. All architecture-independent (share/).
