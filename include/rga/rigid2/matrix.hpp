@@ -18,7 +18,6 @@ RGA_BEGIN_NAMESPACE namespace planar {
 // motor the matrix of p ↦ Q ⟇ p ⟇ Q̰, for a flector minus that of p ↦ F ⟇ p ⟇ F̰ (see above). For a
 // unit X it is [R t; 0 0 1] with det R = ±1.
 // Both are the cells of the fused sandwich's linear map on points (expr/linear_map.hpp).
-// The matrix of p ↦ Q ⟇ p ⟇ Q̰.
 template <class T>
 [[nodiscard]] constexpr matrix3<T> to_matrix(const motor<T>& q) {
   return rga::detail::linear_map_matrix<shape_of<point<T>>>(q);
@@ -28,13 +27,12 @@ template <class T>
 [[nodiscard]] constexpr matrix3<T> to_matrix(const flector<T>& f) {
   return rga::detail::linear_map_matrix<shape_of<point<T>>, true>(f);
 }
-// to_matrix(X̰): for a unit X the inverse of to_matrix(X).
-// to_matrix(Q̰).
+// to_matrix(Q̰): for a unit Q the inverse of to_matrix(Q).
 template <class T>
 [[nodiscard]] constexpr matrix3<T> to_inverse_matrix(const motor<T>& q) {
   return to_matrix(motor<T>(T(-q.x), T(-q.y), T(-q.z), q.w));
 }
-// to_matrix(F̰).
+// to_matrix(F̰): for a unit F the inverse of to_matrix(F).
 template <class T>
 [[nodiscard]] constexpr matrix3<T> to_inverse_matrix(const flector<T>& f) {
   return to_matrix(flector<T>(f.x, f.y, f.z, T(-f.w)));
