@@ -73,18 +73,18 @@ std::vector<std::array<P2, 3>> make2(inputs kind, unsigned seed) {
 }
 
 // The plain double evaluation of the same polynomials: the engine's p ∧ q ∧ r ∧ s, no filter.
-inline int plain3(const std::array<P3, 4>& c) {
+[[gnu::always_inline]] inline int plain3(const std::array<P3, 4>& c) {
   const auto v = rga::wedge(rga::wedge(rga::wedge(c[0], c[1]), c[2]), c[3]);
   const double d = rga::coefficient<rga::antiscalar_index<rga::rigid3>>(v);
   return (d > 0) - (d < 0);
 }
-inline int exact3(const std::array<P3, 4>& c) { return rga::orientation(c[0], c[1], c[2], c[3]); }
-inline int plain2(const std::array<P2, 3>& c) {
+[[gnu::always_inline]] inline int exact3(const std::array<P3, 4>& c) { return rga::orientation(c[0], c[1], c[2], c[3]); }
+[[gnu::always_inline]] inline int plain2(const std::array<P2, 3>& c) {
   const auto v = rga::planar::wedge(rga::planar::wedge(c[0], c[1]), c[2]);
   const double d = rga::coefficient<rga::antiscalar_index<rga::rigid2>>(v);
   return (d > 0) - (d < 0);
 }
-inline int exact2(const std::array<P2, 3>& c) { return rga::planar::orientation(c[0], c[1], c[2]); }
+[[gnu::always_inline]] inline int exact2(const std::array<P2, 3>& c) { return rga::planar::orientation(c[0], c[1], c[2]); }
 
 bench_predicates::config3 plain_coords(const std::array<P3, 4>& c) {
   bench_predicates::config3 r;
@@ -127,10 +127,10 @@ const bool registered = [] {
     }
     if (kind == inputs::degenerate && (zeros3 != count || zeros2 != count)) mismatch("degenerate inputs not all zero", kind, 0);
     if (kind == inputs::nearly && (zeros3 > count / 10 || zeros2 > count / 2)) mismatch("nearly: too many zeros", kind, 0);
-    benchmark::RegisterBenchmark(("orient3d/plain" + tail).c_str(), [d3](benchmark::State& s) { run(s, d3, [](const auto& c) { return plain3(c); }); });
-    benchmark::RegisterBenchmark(("orient3d/rga" + tail).c_str(), [d3](benchmark::State& s) { run(s, d3, [](const auto& c) { return exact3(c); }); });
-    benchmark::RegisterBenchmark(("orient2d/plain" + tail).c_str(), [d2](benchmark::State& s) { run(s, d2, [](const auto& c) { return plain2(c); }); });
-    benchmark::RegisterBenchmark(("orient2d/rga" + tail).c_str(), [d2](benchmark::State& s) { run(s, d2, [](const auto& c) { return exact2(c); }); });
+    benchmark::RegisterBenchmark(("orient3d/plain" + tail).c_str(), [d3](benchmark::State& s) { run(s, d3, [](const auto& c) __attribute__((always_inline)) { return plain3(c); }); });
+    benchmark::RegisterBenchmark(("orient3d/rga" + tail).c_str(), [d3](benchmark::State& s) { run(s, d3, [](const auto& c) __attribute__((always_inline)) { return exact3(c); }); });
+    benchmark::RegisterBenchmark(("orient2d/plain" + tail).c_str(), [d2](benchmark::State& s) { run(s, d2, [](const auto& c) __attribute__((always_inline)) { return plain2(c); }); });
+    benchmark::RegisterBenchmark(("orient2d/rga" + tail).c_str(), [d2](benchmark::State& s) { run(s, d2, [](const auto& c) __attribute__((always_inline)) { return exact2(c); }); });
     if (bench_predicates::cgal_available()) {
       std::vector<bench_predicates::config3> c3;
       std::vector<bench_predicates::config2> c2;

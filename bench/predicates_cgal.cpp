@@ -21,8 +21,8 @@ cgal3 to_cgal(const config3& c) {
 cgal2 to_cgal(const config2& c) {
   return {K::Point_2(c[0][0], c[0][1]), K::Point_2(c[1][0], c[1][1]), K::Point_2(c[2][0], c[2][1])};
 }
-int orient(const cgal3& c) { return -static_cast<int>(CGAL::orientation(c[0], c[1], c[2], c[3])); }
-int orient(const cgal2& c) { return static_cast<int>(CGAL::orientation(c[0], c[1], c[2])); }
+[[gnu::always_inline]] inline int orient(const cgal3& c) { return -static_cast<int>(CGAL::orientation(c[0], c[1], c[2], c[3])); }
+[[gnu::always_inline]] inline int orient(const cgal2& c) { return static_cast<int>(CGAL::orientation(c[0], c[1], c[2])); }
 
 template <class C>
 void run(benchmark::State& state, const std::vector<C>& in) {

@@ -271,6 +271,7 @@ bound_check check_orientation_bound(double scale, double scale2, std::size_t cou
         const Q err4 = abs(Q(o.value) - exact);
         r.worst4 = std::max(r.worst4, static_cast<double>(err4 / Q(o.bound)));
         if (err4 > Q(o.bound) * Q(scale)) ++r.violations4;
+        if (o.decided != (std::fabs(o.value) > o.bound)) ++r.violations4;  // decided by that bound
       }
     }
   }
@@ -348,7 +349,10 @@ TEST_CASE("the translated filter's bound holds without a range test: tiny, subno
       const auto e0 = exact_integers(c[0], t0), e1 = exact_integers(c[1], t1), e2 = exact_integers(c[2], t2),
                  e3 = exact_integers(c[3], t3);
       const Q exact = det4(e0, e1, e2, e3) * pow2(t0 + t1 + t2 + t3);
-      if (!std::isfinite(o.value) || !std::isfinite(o.bound) || abs(Q(o.value) - exact) > Q(o.bound)) ++violations;
+      // Decided means |value| > bound (the AVX kernel tests it lane by lane: the same decision).
+      if (!std::isfinite(o.value) || !std::isfinite(o.bound) || !(std::fabs(o.value) > o.bound) ||
+          abs(Q(o.value) - exact) > Q(o.bound))
+        ++violations;
       (scale < 1 ? packed_tiny : packed_huge) += 1;
     }
     if (!f.decided) {

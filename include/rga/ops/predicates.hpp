@@ -593,13 +593,13 @@ struct translated_filter {
 // and an overflowing difference makes M and the bound infinite; |value| > inf is false. Underflow:
 // for M ≥ 2^min_exponent, C covers it; below, M < 1 and each of the ≤ 2^10 products adds at most
 // 2^-1075 (times factors ≤ 1), less than S.
-template <class T>
-[[nodiscard]] RGA_ALWAYS_INLINE double translated_bound(double m) {
+template <class T, class V = double>
+[[nodiscard]] RGA_ALWAYS_INLINE V translated_bound(V m) {
   static_assert(T::data.products <= 1024 && T::data.min_exponent < 0);
   constexpr double k = pow2(T::data.log_largest);
   constexpr double c = T::data.bound[0] / k;  // exact: a division by a power of two, no underflow
   constexpr double slack = pow2(-1060);
-  double prod = m;
+  V prod = m;
   for (std::size_t i = 2; i < T::degree; ++i) prod *= m;
   return (m * k) * prod * c + slack;
 }
@@ -700,12 +700,19 @@ template <class T>
 #if defined(__AVX__)
   const double_quad o = load_quad(p), a = load_quad(q) - o, b = load_quad(r) - o, c = load_quad(s) - o;
   const double_quad mq = max_quad(max_quad(abs_quad(a), abs_quad(b)), abs_quad(c));
-  const double m = max_lanes(max_pair(__builtin_shufflevector(mq, mq, 0, 1), __builtin_shufflevector(mq, mq, 2, 3)));
   // c × b = c.yzx b.zxy − c.zxy b.yzx, then a · (c × b) = −det[a; b; c] = det[p; q; r; s].
   const double_quad x = __builtin_shufflevector(c, c, 1, 2, 0, 3) * __builtin_shufflevector(b, b, 2, 0, 1, 3) -
                         __builtin_shufflevector(c, c, 2, 0, 1, 3) * __builtin_shufflevector(b, b, 1, 2, 0, 3);
   const double_quad t = a * x;
   const double det = (t[0] + t[1]) + t[2];
+  // No horizontal max: the computed bound is non-decreasing in M (each rounded operation is), so
+  // |det| > bound(max of the lanes) iff |det| > bound(lane) in every lane of mq (a NaN lane: no).
+  // The bound returned, the largest lane (= the bound of M), is for the tests: orientation reads
+  // value and decided only, and the compiler drops it.
+  const double_quad bq = translated_bound<T>(mq), dq = abs_quad(double_quad{det, det, det, det});
+  const bool decided = __builtin_ia32_movmskpd256(reinterpret_cast<double_quad>(dq > bq)) == 15;
+  return {det, max_lanes(max_pair(__builtin_shufflevector(bq, bq, 0, 1), __builtin_shufflevector(bq, bq, 2, 3))),
+          decided};
 #else
   const double_pair oxy = load_pair(p), ozw = load_pair(p + 2);
   const double_pair axy = load_pair(q) - oxy, azw = load_pair(q + 2) - ozw, bxy = load_pair(r) - oxy,
@@ -714,9 +721,9 @@ template <class T>
                                       max_pair(max_pair(abs_pair(azw), abs_pair(bzw)), abs_pair(czw))));
   const double det = axy[0] * (cxy[1] * bzw[0] - czw[0] * bxy[1]) + axy[1] * (czw[0] * bxy[0] - cxy[0] * bzw[0]) +
                      azw[0] * (cxy[0] * bxy[1] - cxy[1] * bxy[0]);
-#endif
   const double bound = translated_bound<T>(m);
   return {det, bound, __builtin_fabs(det) > bound};
+#endif
 }
 // 2D: p, q, r point to [x y w] each. The value fl(c0 − c1), c = fl(a.x b.y), fl(a.y b.x) of the
 // rounded differences a, b; its bound is relative to the products themselves (docs/predicates.md,
@@ -839,6 +846,13 @@ template <class P, class... Q>
   }
   return chain_sign<algebra_of<P>, step<ops::wedge, shape_of<Q>>...>(p, q...);
 }
+// Its call from orientation, cold: the compiler then keeps the call's setup (argument addresses,
+// constants reloaded after a call) off the fast path, and orientation_slow itself is still
+// optimized for speed (a cold function is optimized for size: slower degenerate inputs).
+template <class P, class... Q>
+[[gnu::noinline, gnu::cold]] int orientation_cold(bool unit, const P& p, const Q&... q) {
+  return orientation_slow(unit, p, q...);
+}
 
 }  // namespace detail::predicate
 
@@ -871,9 +885,9 @@ template <class P, class... Q>
     const auto t = orientation_filter(to_double(p), to_double(q)...);
     if (t.decided) [[likely]]
       return static_cast<int>(2 * (std::bit_cast<std::int64_t>(t.value) >> 63) + 1);
-    return orientation_slow(true, to_double(p), to_double(q)...);
   }
-  return orientation_slow(false, to_double(p), to_double(q)...);
+  // One call site for both fallbacks, of a cold function: the fast path computes none of its arguments.
+  return orientation_cold(unit, to_double(p), to_double(q)...);
 }
 
 // passing(k, l): the sign of the scalar k ∨ l of two lines of the 3D algebra: 0 iff they are
