@@ -739,7 +739,8 @@ template <class T>
   const double_pair c = a * __builtin_shufflevector(b, b, 1, 0);  // [a.x b.y, a.y b.x]
   const double_pair e = abs_pair(c);
   const double det = c[0] - c[1];
-  const double bound = (e[0] + e[1]) * planar_product_bound + pow2(-1060);
+  constexpr double slack = pow2(-1060);  // constexpr: clang -O3 evaluated the call at run time (1060 products)
+  const double bound = (e[0] + e[1]) * planar_product_bound + slack;
   return {det, bound, __builtin_fabs(det) > bound};
 }
 #else
