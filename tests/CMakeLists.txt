@@ -99,22 +99,17 @@ target_include_directories(test_plain_twin PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/p
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=native rga_have_march_native)
 if(rga_have_march_native)
-  add_executable(test_batch_native ${CMAKE_CURRENT_SOURCE_DIR}/test_batch.cpp)
-  target_link_libraries(test_batch_native PRIVATE rga_test_support rga_catch_main)
-  target_compile_options(test_batch_native PRIVATE -march=native)
-  catch_discover_tests(test_batch_native
-    TEST_PREFIX "test_batch_native."
-    EXTRA_ARGS --warn NoTests
-    PROPERTIES LABELS unit)
-  # The lane back end (core/lane_kernel.hpp) at this machine's width (and double where it has
-  # 256-bit lanes).
-  add_executable(test_lanes_native ${CMAKE_CURRENT_SOURCE_DIR}/test_lanes.cpp)
-  target_link_libraries(test_lanes_native PRIVATE rga_test_support rga_catch_main)
-  target_compile_options(test_lanes_native PRIVATE -march=native)
-  catch_discover_tests(test_lanes_native
-    TEST_PREFIX "test_lanes_native."
-    EXTRA_ARGS --warn NoTests
-    PROPERTIES LABELS unit)
+  # Again at this machine's width: the batch's lanes, the lane back end (core/lane_kernel.hpp,
+  # and double where the target has 256-bit lanes) and the predicates' AVX filter.
+  foreach(stem IN ITEMS batch lanes predicates)
+    add_executable(test_${stem}_native ${CMAKE_CURRENT_SOURCE_DIR}/test_${stem}.cpp)
+    target_link_libraries(test_${stem}_native PRIVATE rga_test_support rga_catch_main)
+    target_compile_options(test_${stem}_native PRIVATE -march=native)
+    catch_discover_tests(test_${stem}_native
+      TEST_PREFIX "test_${stem}_native."
+      EXTRA_ARGS --warn NoTests
+      PROPERTIES LABELS unit)
+  endforeach()
 endif()
 
 # One program, two rga configurations (core/config.hpp): tests/odr/checked.cpp throws on
