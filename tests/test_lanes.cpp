@@ -73,10 +73,50 @@ X random_value(std::mt19937& g, double special = 0) {
   return x;
 }
 
+// The packed lane kernel of a product (the one binary_product runs where its cost rule picks it)
+// against the scalar kernel: the same terms summed in another order, so per slot within the
+// rounding of either sum, n ulps of the sum of the terms' magnitudes (computed here in long
+// double from the term list); non-finite exactly where the scalar result is.
+template <class Op, class A, class B, class T, std::size_t N>
+bool check_packed(const A& a, const B& b, const T (&scalar)[N], const char* name) {
+  using Plan = detail::binary_plan<algebra_of<A>, Op, shape_of<A>, shape_of<B>>;
+  constexpr std::size_t na = shape_size(shape_of<A>), nb = shape_size(shape_of<B>);
+  using R = result_type_t<algebra_of<A>, T, Plan::shape>;
+  using PA = detail::memory_positions<A>;
+  using PB = detail::memory_positions<B>;
+  using PR = detail::memory_positions<R>;
+  using K = detail::lanes::packed_kernel<T, Plan, Plan::term_count, Plan::size, na, nb, PA, PB, PR>;
+  if constexpr (K::lp.ok) {
+    T out[Plan::size], lane[Plan::size];
+    detail::lanes::packed_emit<K, PA, PB, Plan::size, na, nb>(out, detail::slot_pointers(a), detail::slot_pointers(b));
+    for (std::size_t s = 0; s < Plan::size; ++s) lane[s] = out[PR::pos[s]];
+    long double mag[Plan::size] = {};
+    std::size_t count[Plan::size] = {};
+    const auto pa = detail::slot_pointers(a);
+    const auto pb = detail::slot_pointers(b);
+    for (std::size_t k = 0; k < Plan::term_count; ++k) {
+      const auto& t = Plan::terms[k];
+      mag[t.slot] += std::abs((long double)t.coef * (long double)*pa.p[t.sa] * (long double)*pb.p[t.sb]);
+      ++count[t.slot];
+    }
+    for (std::size_t s = 0; s < Plan::size; ++s) {
+      INFO(name << " (packed), slot " << s << ": lanes " << lane[s] << ", scalar " << scalar[s]);
+      if (!std::isfinite(scalar[s])) {
+        CHECK(std::isnan(lane[s]) == std::isnan(scalar[s]));
+        CHECK((std::isnan(scalar[s]) || lane[s] == scalar[s]));
+      } else {
+        CHECK(std::abs((long double)lane[s] - (long double)scalar[s]) <=
+              2 * (long double)count[s] * std::numeric_limits<T>::epsilon() * mag[s]);
+      }
+    }
+  }
+  return K::lp.ok;
+}
+
 // One product Op of A and B on both back ends, the lane kernel run whether or not the cost rule
 // picks it (it is the back end under test).
 template <class Op, class A, class B>
-void check_product(std::mt19937& g, const char* name, int& kernels) {
+void check_product(std::mt19937& g, const char* name, int& kernels, int& packed) {
   using T = scalar_of<A>;
   using Plan = detail::binary_plan<algebra_of<A>, Op, shape_of<A>, shape_of<B>>;
   if constexpr (Plan::term_count > 0) {
@@ -95,20 +135,21 @@ void check_product(std::mt19937& g, const char* name, int& kernels) {
         detail::emit<T, Plan>(scalar, detail::slot_pointers(a), detail::slot_pointers(b),
                               std::make_index_sequence<Plan::term_count>{});
         expect_same(lane, scalar, Plan::size, name);
+        if (check_packed<Op>(a, b, scalar, name) && trial == 0) ++packed;
       }
     }
   }
 }
 
 template <class Op, class T>
-void check_op(std::mt19937& g, const char* op, int& kernels) {
+void check_op(std::mt19937& g, const char* op, int& kernels, int& packed) {
   // every pair of the named 3D types
   const auto row = [&]<class A>(A*) {
-    check_product<Op, A, motor<T>>(g, op, kernels);
-    check_product<Op, A, flector<T>>(g, op, kernels);
-    check_product<Op, A, point<T>>(g, op, kernels);
-    check_product<Op, A, line<T>>(g, op, kernels);
-    check_product<Op, A, plane<T>>(g, op, kernels);
+    check_product<Op, A, motor<T>>(g, op, kernels, packed);
+    check_product<Op, A, flector<T>>(g, op, kernels, packed);
+    check_product<Op, A, point<T>>(g, op, kernels, packed);
+    check_product<Op, A, line<T>>(g, op, kernels, packed);
+    check_product<Op, A, plane<T>>(g, op, kernels, packed);
   };
   row(static_cast<motor<T>*>(nullptr));
   row(static_cast<flector<T>*>(nullptr));
@@ -120,15 +161,16 @@ void check_op(std::mt19937& g, const char* op, int& kernels) {
 template <class T>
 void check_all_products() {
   std::mt19937 g(1234);
-  int kernels = 0;
-  check_op<ops::wedge, T>(g, "wedge", kernels);
-  check_op<ops::antiwedge, T>(g, "antiwedge", kernels);
-  check_op<ops::geometric_product, T>(g, "geometric product", kernels);
-  check_op<ops::geometric_antiproduct, T>(g, "geometric antiproduct", kernels);
-  check_op<ops::dot, T>(g, "dot", kernels);
-  check_op<ops::antidot, T>(g, "antidot", kernels);
+  int kernels = 0, packed = 0;
+  check_op<ops::wedge, T>(g, "wedge", kernels, packed);
+  check_op<ops::antiwedge, T>(g, "antiwedge", kernels, packed);
+  check_op<ops::geometric_product, T>(g, "geometric product", kernels, packed);
+  check_op<ops::geometric_antiproduct, T>(g, "geometric antiproduct", kernels, packed);
+  check_op<ops::dot, T>(g, "dot", kernels, packed);
+  check_op<ops::antidot, T>(g, "antidot", kernels, packed);
   // Most kernels fit the lane form (each column from at most two registers per operand).
   CHECK(kernels >= 100);
+  CHECK(packed >= kernels);
 }
 
 motor<double> unit_motor(std::mt19937& g) {
@@ -212,6 +254,41 @@ TEST_CASE("transform in float on lanes agrees with the formula in double", "[lan
                            point<double>(sandwich(qr, point<double>(p.x, p.y, p.z, p.w)))) < 2e-5f);
     CHECK(rel_error<float>(detail::motion::lane_transform(q, h),
                            plane<double>(sandwich(qr, plane<double>(h.x, h.y, h.z, h.w)))) < 2e-5f);
+  }
+}
+
+// The shipped products: where the cost rule picks the packed kernel (the motor product with 16-byte
+// lanes), geometric_antiproduct runs it. On small integers every product and sum is exact in
+// float, so any order of the sums gives the exact value: the product in long double, term by term
+// from Lengyel's table through the scalar kernel.
+TEST_CASE("the motor products that take packed lanes are exact on integers", "[lanes]") {
+  using Plan = detail::binary_plan<rigid3, ops::geometric_antiproduct, shape_of<motor<float>>, shape_of<motor<float>>>;
+  using P = detail::memory_positions<motor<float>>;
+  using K = detail::lanes::packed_kernel<float, Plan, Plan::term_count, Plan::size, 8, 8, P, P, P>;
+  STATIC_REQUIRE(K::lp.ok);
+  STATIC_REQUIRE(Plan::term_count == 48);
+  // with 16-byte lanes: taken, and the hand-SSE form's count, 12 multiplies and 14 shuffles
+  constexpr bool sse = detail::lanes::lane_bytes == 16;
+  STATIC_REQUIRE((!sse || K::chosen_per_item));
+  STATIC_REQUIRE((!sse || K::lp.columns == 12));
+  STATIC_REQUIRE((!sse || K::lp.shuffles == 14));
+  std::mt19937 g(3);
+  std::uniform_int_distribution<int> d(-9, 9);
+  for (int trial = 0; trial < 300; ++trial) {
+    const motor<float> a(float(d(g)), float(d(g)), float(d(g)), float(d(g)), float(d(g)), float(d(g)), float(d(g)), float(d(g)));
+    const motor<float> b(float(d(g)), float(d(g)), float(d(g)), float(d(g)), float(d(g)), float(d(g)), float(d(g)), float(d(g)));
+    const motor<float> c(geometric_antiproduct(a, b));
+    const motor<long double> w(geometric_antiproduct(motor<long double>(a.vx, a.vy, a.vz, a.vw, a.mx, a.my, a.mz, a.mw),
+                                                     motor<long double>(b.vx, b.vy, b.vz, b.vw, b.mx, b.my, b.mz, b.mw)));
+    const motor<float> gp(geometric_product(a, b));
+    const motor<long double> wg(geometric_product(motor<long double>(a.vx, a.vy, a.vz, a.vw, a.mx, a.my, a.mz, a.mw),
+                                                  motor<long double>(b.vx, b.vy, b.vz, b.vw, b.mx, b.my, b.mz, b.mw)));
+    const float got[] = {c.vx, c.vy, c.vz, c.vw, c.mx, c.my, c.mz, c.mw, gp.vx, gp.vy, gp.vz, gp.vw, gp.mx, gp.my, gp.mz, gp.mw};
+    const long double want[] = {w.vx, w.vy, w.vz, w.vw, w.mx, w.my, w.mz, w.mw, wg.vx, wg.vy, wg.vz, wg.vw, wg.mx, wg.my, wg.mz, wg.mw};
+    for (std::size_t k = 0; k < 16; ++k) {
+      INFO("trial " << trial << ", component " << k);
+      CHECK((long double)got[k] == want[k]);
+    }
   }
 }
 

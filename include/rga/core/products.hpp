@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <type_traits>
 #include <utility>
 
@@ -132,6 +133,30 @@ using binary_terms =
 template <class Op, shape_t Keep, class A>
 using unary_terms = std::make_index_sequence<unary_plan<algebra_of<A>, Op, shape_of<A>, Keep>::term_count>;
 
+// Where each slot of V sits in memory, for the packed lane kernel's registers: the declaration
+// (so memory) order of a named type's members, slot order for anything else.
+template <class V>
+struct memory_positions {
+  static constexpr std::array<std::uint32_t, shape_size(shape_of<V>)> pos = [] {
+    std::array<std::uint32_t, shape_size(shape_of<V>)> r{};
+    for (std::size_t k = 0; k < r.size(); ++k) r[k] = static_cast<std::uint32_t>(k);
+    if constexpr (requires {
+                    value_traits<V>::slot_members;
+                    V::rga_description::members();
+                  }) {
+      constexpr auto all = V::rga_description::members();
+      for (std::size_t k = 0; k < r.size(); ++k)
+        for (std::size_t j = 0; j < all.size(); ++j)
+          if (all[j] == value_traits<V>::slot_members[k]) r[k] = static_cast<std::uint32_t>(j);
+    }
+    return r;
+  }();
+  // V's object is its scalars in that order, with no padding (a packed kernel stores into it).
+  static constexpr bool direct =
+      requires { V::rga_description::members(); } && std::is_standard_layout_v<V> && std::is_trivially_copyable_v<V> &&
+      sizeof(V) == shape_size(shape_of<V>) * sizeof(scalar_of<V>);
+};
+
 // The whole product in one function: one pack expansion over the plan's terms, in slot order
 // (positive terms first within a slot, as the plan lists them). No function per slot or per term,
 // and no inner lambda: the number of functions per product is what compile time grows with (each
@@ -145,8 +170,28 @@ template <class Op, shape_t Keep, class A, class B, std::size_t... K>
   // float (and double with 256-bit lanes): the lane back end where its cost rule chooses it
   // (core/lane_kernel.hpp); constant evaluation and every other scalar: the scalar one.
   if constexpr (lanes::lane_kernel_scalar<T>) {
-    using LK = lanes::lane_kernel<T, Plan, Plan::term_count, Plan::size, shape_size(shape_of<A>), shape_size(shape_of<B>)>;
-    if constexpr (LK::chosen_per_item) {
+    constexpr std::size_t na = shape_size(shape_of<A>), nb = shape_size(shape_of<B>);
+    using R = result_type_t<Alg, T, Plan::shape>;
+    using PK = lanes::packed_kernel<T, Plan, Plan::term_count, Plan::size, na, nb, memory_positions<A>,
+                                    memory_positions<B>, memory_positions<R>>;
+    using LK = lanes::lane_kernel<T, Plan, Plan::term_count, Plan::size, na, nb>;
+    if constexpr (PK::chosen_per_item) {
+      if (!std::is_constant_evaluated()) {
+        if constexpr (memory_positions<R>::direct) {
+          R res;
+          lanes::packed_emit<PK, memory_positions<A>, memory_positions<B>, Plan::size, na, nb>(
+              static_cast<void*>(&res), slot_pointers(a), slot_pointers(b));
+          return res;
+        } else {
+          T buf[Plan::size];
+          lanes::packed_emit<PK, memory_positions<A>, memory_positions<B>, Plan::size, na, nb>(
+              static_cast<void*>(buf), slot_pointers(a), slot_pointers(b));
+          [&]<std::size_t... S>(std::index_sequence<S...>) { ((r[S] = buf[memory_positions<R>::pos[S]]), ...); }(
+              std::make_index_sequence<Plan::size>{});
+          return make_result<Alg, T, Plan::shape>(r);
+        }
+      }
+    } else if constexpr (LK::chosen_per_item) {
       if (!std::is_constant_evaluated()) {
         lanes::lane_emit<LK, Plan::size, shape_size(shape_of<A>), shape_size(shape_of<B>)>(r.data(), slot_pointers(a),
                                                                                            slot_pointers(b));
