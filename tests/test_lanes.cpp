@@ -229,8 +229,9 @@ TEST_CASE("the sandwich's lane form equals its scalar stages", "[lanes]") {
 }
 
 TEST_CASE("transform in float on lanes agrees with the formula in double", "[lanes]") {
-  // transform keeps its formulas (rigid3/lane_transform.hpp says why); the lane form the cost
-  // rule chooses for points and planes is checked directly
+  // transform runs its formulas on lanes (rigid3/lane_formulas.hpp), not the sandwich's lane form
+  // (rigid3/lane_transform.hpp says why); the lane form the cost rule chooses for points and planes
+  // is checked directly
   STATIC_REQUIRE(detail::motion::lane_form_chosen<motor<float>, point<float>>());
   STATIC_REQUIRE(detail::sandwich_plan<rigid3, shape_of<motor<float>>, shape_of<point<float>>>::lane_form<float>::chosen);
   STATIC_REQUIRE(detail::sandwich_plan<rigid3, shape_of<motor<float>>, shape_of<plane<float>>>::lane_form<float>::chosen);
@@ -290,6 +291,54 @@ TEST_CASE("the motor products that take packed lanes are exact on integers", "[l
       CHECK((long double)got[k] == want[k]);
     }
   }
+}
+
+// The shipped per-item transforms on lanes (rigid3/lane_formulas.hpp) against the scalar formulas
+// they render (rigid3/transform.hpp's point_motor, line_motor, plane_motor): the same operations
+// lane by lane, so bit for bit where the compiler does not contract, and the formulas' own tests
+// (test_motion, verify/accuracy) then cover them. Unit motors from the screw constructor in
+// double, rounded to T.
+template <class T>
+void check_lane_formulas() {
+  using namespace detail::motion;
+  std::mt19937 g(11);
+  std::uniform_real_distribution<double> d(-10, 10);
+  for (int trial = 0; trial < 300; ++trial) {
+    const motor<double> qd = unit_motor(g);
+    const motor<T> q(T(qd.vx), T(qd.vy), T(qd.vz), T(qd.vw), T(qd.mx), T(qd.my), T(qd.mz), T(qd.mw));
+    const point<T> p(T(d(g)), T(d(g)), T(d(g)), trial % 3 == 0 ? T(0) : T(d(g)));
+    const line<T> l(T(d(g)), T(d(g)), T(d(g)), T(d(g)), T(d(g)), T(d(g)));
+    const plane<T> h(T(d(g)), T(d(g)), T(d(g)), T(d(g)));
+    const auto k = parts<T>(q);
+    const point<T> ps = point_motor(k, {p.x, p.y, p.z}, p.w), pl = point_motor_lanes(q, p);
+    const line<T> ls = line_motor<false>(k, {l.vx, l.vy, l.vz}, {l.mx, l.my, l.mz}), ll = line_motor_lanes(q, l);
+    const plane<T> hs = plane_motor<false>(k, {h.x, h.y, h.z}, h.w), hl = plane_motor_lanes(q, h);
+    const T pa[] = {pl.x, pl.y, pl.z, pl.w}, pb[] = {ps.x, ps.y, ps.z, ps.w};
+    const T la[] = {ll.vx, ll.vy, ll.vz, ll.mx, ll.my, ll.mz}, lb[] = {ls.vx, ls.vy, ls.vz, ls.mx, ls.my, ls.mz};
+    const T ha[] = {hl.x, hl.y, hl.z, hl.w}, hb[] = {hs.x, hs.y, hs.z, hs.w};
+    expect_same(pa, pb, 4, "point on lanes");
+    expect_same(la, lb, 6, "line on lanes");
+    expect_same(ha, hb, 4, "plane on lanes");
+    // and transform() runs them where the rule takes them (the formulas elsewhere)
+    const point<T> pt = transform(q, p);
+    const line<T> lt = transform(q, l);
+    const plane<T> ht = transform(q, h);
+    CHECK(std::memcmp(&pt, lanes_taken<T, T, point_lane_cost>() ? &pl : &ps, sizeof pt) == 0);
+    CHECK(std::memcmp(&lt, lanes_taken<T, T, line_lane_cost>() ? &ll : &ls, sizeof lt) == 0);
+    CHECK(std::memcmp(&ht, lanes_taken<T, T, plane_lane_cost>() ? &hl : &hs, sizeof ht) == 0);
+  }
+}
+
+TEST_CASE("the per-item transforms on lanes equal the scalar formulas", "[lanes]") {
+  using namespace detail::motion;
+  // the cost rule takes the point and the line (and the plane)
+  STATIC_REQUIRE(lanes_taken<float, float, point_lane_cost>());
+  STATIC_REQUIRE(lanes_taken<float, float, line_lane_cost>());
+  STATIC_REQUIRE(lanes_taken<float, float, plane_lane_cost>());
+  STATIC_REQUIRE(!lanes_taken<float, double, point_lane_cost>());
+  STATIC_REQUIRE(!lanes_taken<rga_test::counted, rga_test::counted, point_lane_cost>());
+  check_lane_formulas<float>();
+  if constexpr (lane_formula_scalar<double>) check_lane_formulas<double>();
 }
 
 TEST_CASE("constant evaluation takes the scalar kernels", "[lanes]") {

@@ -56,9 +56,12 @@
 // in: v×(−p) = p×v, 2e − p instead of p + 2e, and so on. Same counts, and no negations except
 // the one mw of a motor operand.
 //
-// Lanes: the sandwich's lane form of these transforms (rigid3/lane_transform.hpp, issue 17) is
-// measured and tested but not used here: per call it costs up to twice the formula where the
-// caller's loop cannot hoist its cells (docs/benchmarks.md).
+// Lanes: for float (and double with 32-byte lanes) a motor on a point, line or plane runs these
+// formulas on vector lanes (rigid3/lane_formulas.hpp: the same operations lane by lane, on the
+// registers as the values lie in memory) where its cost rule takes them; constant evaluation and
+// every other scalar run the formulas below. The sandwich's lane form (rigid3/lane_transform.hpp)
+// is not used here: per call it costs up to twice the formula where the caller's loop cannot
+// hoist its cells (docs/benchmarks.md).
 //
 // Under a flector the sandwich is (−1)^(grade + 1) times the exomorphism E of its point map
 // (rigid3/matrix.hpp): points come back as their images, planes as the joins of the images of their
@@ -75,6 +78,7 @@
 #include "../core/scaling.hpp"
 #include "unit.hpp"
 #include "algebra.hpp"
+#include "lane_formulas.hpp"
 
 RGA_BEGIN_NAMESPACE
 
@@ -189,6 +193,8 @@ template <class A, class B>
 [[nodiscard]] RGA_ALWAYS_INLINE constexpr point<common_scalar_t<A, B>> transform(const motor<A>& q, const point<B>& p) {
   using T = common_scalar_t<A, B>;
   detail::expects_unit_operator(q);
+  if constexpr (detail::motion::lanes_taken<A, B, detail::motion::point_lane_cost>())
+    if (!std::is_constant_evaluated()) return detail::motion::point_motor_lanes(q, p);
   return detail::motion::point_motor(detail::motion::parts<T>(q), {T(p.x), T(p.y), T(p.z)}, T(p.w));
 }
 // Q ⟇ l ⟇ Q̰ (precondition: transform_needs_unit_operator): 51 multiplies, 39 adds.
@@ -196,6 +202,8 @@ template <class A, class B>
 [[nodiscard]] RGA_ALWAYS_INLINE constexpr line<common_scalar_t<A, B>> transform(const motor<A>& q, const line<B>& l) {
   using T = common_scalar_t<A, B>;
   detail::expects_unit_operator(q);
+  if constexpr (detail::motion::lanes_taken<A, B, detail::motion::line_lane_cost>())
+    if (!std::is_constant_evaluated()) return detail::motion::line_motor_lanes(q, l);
   return detail::motion::line_motor<false>(detail::motion::parts<T>(q), {T(l.vx), T(l.vy), T(l.vz)},
                                            {T(l.mx), T(l.my), T(l.mz)});
 }
@@ -204,6 +212,8 @@ template <class A, class B>
 [[nodiscard]] RGA_ALWAYS_INLINE constexpr plane<common_scalar_t<A, B>> transform(const motor<A>& q, const plane<B>& g) {
   using T = common_scalar_t<A, B>;
   detail::expects_unit_operator(q);
+  if constexpr (detail::motion::lanes_taken<A, B, detail::motion::plane_lane_cost>())
+    if (!std::is_constant_evaluated()) return detail::motion::plane_motor_lanes(q, g);
   return detail::motion::plane_motor<false>(detail::motion::parts<T>(q), {T(g.x), T(g.y), T(g.z)}, T(g.w));
 }
 // Q ⟇ R ⟇ Q̰: the motion R seen in the frame moved by Q (transform_needs_unit_operator; 51 multiplies, 39 adds).

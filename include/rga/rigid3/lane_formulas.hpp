@@ -1,0 +1,185 @@
+// The per-item transforms' formulas (rigid3/transform.hpp) on vector lanes (issue 17): a motor's
+// two registers [vx vy vz vw] and [mx my mz mw] as they lie in memory, the operand's [x y z w],
+// and the same operations as the scalar formulas in the same order, lane by lane (a cross product
+// u × w is (u ⊙ w.yzx − u.yzx ⊙ w).yzx, the lanes rotated y z x w). So the results are the scalar
+// formulas' bit for bit wherever the compiler does not contract a + x · y into a multiply-add
+// (tests/test_lanes.cpp), and they keep the formulas' accuracy bounds (docs/accuracy.md).
+// Nothing here is hoisted by hand: what the motor alone determines (its masked registers, the
+// shuffles of v and m, the broadcasts of vw and mw) the compiler may hoist out of a caller's loop,
+// and where it cannot, a call still costs fewer operations than the scalar formula.
+//
+// Operation counts per call with nothing hoisted, as g++ 12 emits them for SSE2 (shuffles, inserts
+// and extracts; ands; arithmetic), against the scalar formulas' multiplies and adds:
+//   point: 8 shuffles, 2 ands, 15 arithmetic (33 with shuffles counted twice), formula 43;
+//   plane: 13 shuffles, 2 ands, 20 arithmetic (48), formula 50;
+//   line: 22 shuffles, 2 ands, 30 arithmetic (76), formula 90.
+// transform() takes a lane form where that weighted count (shuffles twice, as the products' rule
+// counts them) is below the formula's: all three, for float, and for double where the target has
+// 32-byte lanes.
+#pragma once
+
+#include <cstring>
+#include <type_traits>
+
+#include "../core/config.hpp"
+#include "../core/lanes.hpp"
+#include "types.hpp"
+
+RGA_BEGIN_NAMESPACE
+
+namespace detail::motion {
+
+#if RGA_HAVE_LANES
+// The scalars with a four-lane register: float, double where lanes are 32 bytes or wider.
+template <class T>
+inline constexpr bool lane_formula_scalar =
+    std::is_same_v<T, float> || (std::is_same_v<T, double> && lanes::lane_bytes >= 32);
+
+template <class T>
+struct lane4 {
+  typedef T type __attribute__((vector_size(4 * sizeof(T))));
+  typedef std::conditional_t<sizeof(T) == 4, int, long long> mask_scalar;
+  typedef mask_scalar mask __attribute__((vector_size(4 * sizeof(T))));
+};
+
+// The lanes permuted; every shuffle here has one source and keeps lane 3 or broadcasts.
+template <int I0, int I1, int I2, int I3, class V>
+[[nodiscard]] RGA_ALWAYS_INLINE V lanes_of(const V& v) {
+  V r = __builtin_shufflevector(v, v, I0, I1, I2, I3);
+  lanes::keep_shuffle(r);
+  return r;
+}
+template <class V>
+[[nodiscard]] RGA_ALWAYS_INLINE V yzx(const V& v) {
+  return lanes_of<1, 2, 0, 3>(v);
+}
+template <int I, class V>
+[[nodiscard]] RGA_ALWAYS_INLINE V broadcast_lane(const V& v) {
+  return lanes_of<I, I, I, I>(v);
+}
+// u × w in lanes 0..2 (the scalar cross's operations: a.y b.z − a.z b.y, ...); lane 3 is
+// u3 w3 − u3 w3. uyzx: yzx(u), passed in so that a register's rotation is made once.
+template <class V>
+[[nodiscard]] RGA_ALWAYS_INLINE V cross_lanes(const V& u, const V& uyzx, const V& w) {
+  return yzx(V(u * yzx(w) - uyzx * w));
+}
+
+// A motor's registers with lanes 3 of v and m zeroed (so that lane 3 of every vector the
+// formulas form is 0 for finite operands) and the broadcasts of vw and mw.
+template <class T>
+struct motor_lanes {
+  using V = typename lane4<T>::type;
+  V v, vyzx, m, myzx, vw, mw;
+};
+template <class T>
+[[nodiscard]] RGA_ALWAYS_INLINE motor_lanes<T> load_motor(const motor<T>& q) {
+  using V = typename lane4<T>::type;
+  using M = typename lane4<T>::mask;
+  static_assert(sizeof(motor<T>) == 8 * sizeof(T) && std::is_standard_layout_v<motor<T>>);
+  V v, m;
+  std::memcpy(&v, &q, sizeof v);  // vx vy vz vw: the members' order (rigid3/types.hpp)
+  std::memcpy(&m, reinterpret_cast<const char*>(&q) + sizeof v, sizeof m);  // mx my mz mw
+  const M xyz{-1, -1, -1, 0};
+  motor_lanes<T> r;
+  r.vw = broadcast_lane<3>(v);
+  r.mw = broadcast_lane<3>(m);
+  r.v = V(M(v) & xyz);
+  r.m = V(M(m) & xyz);
+  r.vyzx = yzx(r.v);
+  r.myzx = yzx(r.m);
+  return r;
+}
+
+// Q on a point: a = v×p + pw m, e = vw a + v×a − (mw pw) v, p' = p + 2 e (point_motor); lane 3 of
+// e is 0, so p'w = pw.
+template <class T>
+[[nodiscard]] RGA_ALWAYS_INLINE point<T> point_motor_lanes(const motor<T>& q, const point<T>& p) {
+  using V = typename lane4<T>::type;
+  static_assert(sizeof(point<T>) == 4 * sizeof(T) && std::is_standard_layout_v<point<T>>);
+  const motor_lanes<T> k = load_motor(q);
+  V x;
+  std::memcpy(&x, &p, sizeof x);
+  const V w = broadcast_lane<3>(x);
+  const V a = cross_lanes(k.v, k.vyzx, x) + w * k.m;
+  const V e = (k.vw * a + cross_lanes(k.v, k.vyzx, a)) - (k.mw * w) * k.v;
+  const V r = x + T(2) * e;
+  point<T> out;
+  std::memcpy(static_cast<void*>(&out), &r, sizeof r);
+  return out;
+}
+
+// Q on a plane (plane_motor<false>): g' = g + 2 (vw a + v×a), a = v×g;
+// g'w = gw + 2 (mw (g·v) − m·(a + vw g)). The dot products as the scalar dot: (x x + y y) + z z.
+template <class T>
+[[nodiscard]] RGA_ALWAYS_INLINE plane<T> plane_motor_lanes(const motor<T>& q, const plane<T>& h) {
+  using V = typename lane4<T>::type;
+  static_assert(sizeof(plane<T>) == 4 * sizeof(T) && std::is_standard_layout_v<plane<T>>);
+  const motor_lanes<T> k = load_motor(q);
+  V g;
+  std::memcpy(&g, &h, sizeof g);
+  const V a = cross_lanes(k.v, k.vyzx, g);
+  const V e = k.vw * a + cross_lanes(k.v, k.vyzx, a);
+  // both dot products at once: lanes 0..2 of s are m ⊙ (a + vw g), of t are g ⊙ v
+  const V s = k.m * (a + k.vw * g), t = g * k.v;
+  const V st01 = __builtin_shufflevector(s, t, 0, 4, 1, 5), st2 = __builtin_shufflevector(s, t, 2, 6, 2, 6);
+  const V sum01 = st01 + lanes_of<2, 3, 2, 3>(st01);  // lanes 0, 1: sx + sy, tx + ty
+  const V dots = sum01 + st2;                          // lanes 0, 1: s·, t·
+  const T sd = dots[0], td = dots[1];
+  const T gw = T(h.w + T(2) * T(T(k.mw[0] * td) - sd));
+  V r = g + T(2) * e;
+  r[3] = gw;
+  plane<T> out;
+  std::memcpy(static_cast<void*>(&out), &r, sizeof r);
+  return out;
+}
+
+// Q on a line (line_motor<false>): a = v×lv, d = v×lm + m×lv, e = vw a + v×a,
+// f = mw a + vw d + v×d + m×a; lv' = lv + 2 e, lm' = lm + 2 f.
+template <class T>
+[[nodiscard]] RGA_ALWAYS_INLINE line<T> line_motor_lanes(const motor<T>& q, const line<T>& l) {
+  using V = typename lane4<T>::type;
+  static_assert(sizeof(line<T>) == 6 * sizeof(T) && std::is_standard_layout_v<line<T>>);
+  const motor_lanes<T> k = load_motor(q);
+  // two loads that do not overlap (an overlapping one cannot take its bytes from the stores that
+  // wrote a copy of the line just before: a store-forwarding stall per call)
+  // wrote a copy of the line just before: a store-forwarding stall per call); lane 3 of lm is a
+  // copy of mz, which no other lane reads
+  typedef T pair __attribute__((vector_size(2 * sizeof(T))));
+  V lv;
+  pair tail;
+  std::memcpy(&lv, &l, sizeof lv);                                               // vx vy vz mx
+  std::memcpy(&tail, reinterpret_cast<const char*>(&l) + sizeof lv, sizeof tail);  // my mz
+  const V lm = __builtin_shufflevector(lv, __builtin_shufflevector(tail, tail, 0, 1, 0, 1), 3, 4, 5, 5);
+  const V a = cross_lanes(k.v, k.vyzx, lv);
+  const V d = cross_lanes(k.v, k.vyzx, lm) + cross_lanes(k.m, k.myzx, lv);
+  const V e = k.vw * a + cross_lanes(k.v, k.vyzx, a);
+  const V f = ((k.mw * a + k.vw * d) + cross_lanes(k.v, k.vyzx, d)) + cross_lanes(k.m, k.myzx, a);
+  const V rv = lv + T(2) * e, rm = lm + T(2) * f;
+  // [vx vy vz mx] and [my mz] of the result
+  const V head = __builtin_shufflevector(rv, rm, 0, 1, 2, 4);
+  line<T> out;
+  std::memcpy(static_cast<void*>(&out), &head, sizeof head);
+  const T rest[2] = {rm[1], rm[2]};
+  std::memcpy(reinterpret_cast<char*>(static_cast<void*>(&out)) + sizeof head, rest, sizeof rest);
+  return out;
+}
+#else
+template <class T>
+inline constexpr bool lane_formula_scalar = false;
+#endif
+
+// The cost rule (header comment): vector operations with shuffles counted twice against the
+// formula's multiplies and adds; loads and stores not counted (fewer on lanes).
+struct lane_formula_cost {
+  int shuffles, other, formula;
+  [[nodiscard]] constexpr bool taken() const { return 2 * shuffles + other < formula; }
+};
+inline constexpr lane_formula_cost point_lane_cost{8, 17, 43}, plane_lane_cost{13, 22, 50}, line_lane_cost{22, 32, 90};
+template <class A, class B, const lane_formula_cost& Cost>
+[[nodiscard]] consteval bool lanes_taken() {
+  return std::is_same_v<A, B> && lane_formula_scalar<A> && Cost.taken();
+}
+
+}  // namespace detail::motion
+
+RGA_END_NAMESPACE
