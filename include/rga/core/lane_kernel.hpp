@@ -663,7 +663,15 @@ struct packed_kernel {
     }
     return r;
   }();
-  static constexpr lane_plan_data<NT> lp = plan_packed<NT>(positioned.data(), NT, NOut, NA, NB, W);
+  // Planned for at most 64 terms (every product of two named types; a greedy over a dense
+  // product's 256 would cost more compile time than its lanes could pay back).
+  static constexpr std::size_t max_packed_terms = 64;
+  static constexpr lane_plan_data<NT> lp = [] {
+    if constexpr (NT <= max_packed_terms)
+      return plan_packed<NT>(positioned.data(), NT, NOut, NA, NB, W);
+    else
+      return lane_plan_data<NT>{false};
+  }();
   // The per-item rule: fewer operations than the scalar kernel with shuffles counted twice (x86
   // cores have half as many shuffle ports as floating-point ones), and with lanes wider than 16
   // bytes at most half as many: there compilers vectorize a loop of scalar kernels across items
