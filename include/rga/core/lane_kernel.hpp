@@ -279,6 +279,8 @@ template <std::size_t Cols>
   p.b_regs = (nb + W - 1) / W;
   std::size_t cost = p.a_regs + p.b_regs + p.out_regs;
   bool used[C] = {};
+  bool has_terms[C + max_kernel_lanes] = {};  // positions out_count .. stay false
+  for (std::size_t k = 0; k < nt; ++k) has_terms[t[k].slot] = true;
   // the shuffles made so far: operand (0: a, 1: b), register, indices
   struct shuffle {
     int side = 0;
@@ -311,10 +313,17 @@ template <std::size_t Cols>
         return !used[k] && t[k].slot / W == g && t[k].sa / W == ra && t[k].sb / W == rb;
       };
       for (;;) {
+        // each lane's terms left in the group, in list order
+        std::uint32_t left[max_kernel_lanes][C] = {};
+        std::size_t n_left[max_kernel_lanes] = {};
         bool live[max_kernel_lanes] = {};  // lanes with terms left in the group
         std::size_t want = 0;
         for (std::size_t k = 0; k < nt; ++k)
-          if (in_group(k) && !live[t[k].slot % W]) live[t[k].slot % W] = true, ++want;
+          if (in_group(k)) {
+            const std::size_t l = t[k].slot % W;
+            left[l][n_left[l]++] = static_cast<std::uint32_t>(k);
+            if (!live[l]) live[l] = true, ++want;
+          }
         if (want == 0) break;
         // a candidate: from a given index vector of one operand (side), or the first terms
         int best_term[max_kernel_lanes] = {};
@@ -327,8 +336,8 @@ template <std::size_t Cols>
             term[l] = -1;
             ia[l] = ib[l] = static_cast<int>(l);
             if (!live[l]) continue;
-            for (std::size_t k = 0; k < nt; ++k) {
-              if (!in_group(k) || t[k].slot % W != l) continue;
+            for (std::size_t j = 0; j < n_left[l]; ++j) {
+              const std::size_t k = left[l][j];
               const int xa = static_cast<int>(t[k].sa % W), xb = static_cast<int>(t[k].sb % W);
               if (firsts || (side == 0 ? xa : xb) == idx[l]) {
                 term[l] = static_cast<int>(k), ia[l] = xa, ib[l] = xb, ++cover;
@@ -380,9 +389,7 @@ template <std::size_t Cols>
           if (best_term[l] < 0) {
             // padding: a live slot of the register without a term here is masked to +0
             const std::size_t q = g * W + l;
-            bool slot_has_terms = false;
-            for (std::size_t k = 0; k < nt; ++k) slot_has_terms = slot_has_terms || t[k].slot == q;
-            c.masked = c.masked || (q < out_count && slot_has_terms);
+            c.masked = c.masked || (q < out_count && has_terms[q]);
             continue;
           }
           const kernel_term& x = t[best_term[l]];
