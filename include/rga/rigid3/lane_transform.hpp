@@ -1,5 +1,5 @@
 // The lane form of the per-item transforms (issue 17): measured, tested (tests/test_lanes.cpp,
-// bench/lanes.cpp) and not what rga::transform runs (rigid3/transform.hpp keeps the formulas).
+// bench/lanes.cpp) and not what rga::transform runs (that is the formulas on lanes, rigid3/lane_formulas.hpp).
 #pragma once
 
 #include <tuple>
