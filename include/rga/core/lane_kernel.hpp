@@ -22,6 +22,10 @@
 // register loaded and per result register stored) are fewer than its scalar operations
 // (cost_of_terms). A term list mixing binary and unary terms, or with constant terms, stays
 // scalar. The decision is a constant of the term list, not a choice per type.
+//
+// Products of two values take a second plan, the packed one (plan_packed, packed_kernel, below):
+// registers in the values' memory order and each multiply reading one register of each operand,
+// the terms of a slot summed in another order (issue 17; the per-item rule there picks it).
 #pragma once
 
 #include <array>
