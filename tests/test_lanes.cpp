@@ -73,10 +73,50 @@ X random_value(std::mt19937& g, double special = 0) {
   return x;
 }
 
+// The packed lane kernel of a product (the one binary_product runs where its cost rule picks it)
+// against the scalar kernel: the same terms summed in another order, so per slot within the
+// rounding of either sum, n ulps of the sum of the terms' magnitudes (computed here in long
+// double from the term list); non-finite exactly where the scalar result is.
+template <class Op, class A, class B, class T, std::size_t N>
+bool check_packed(const A& a, const B& b, const T (&scalar)[N], const char* name) {
+  using Plan = detail::binary_plan<algebra_of<A>, Op, shape_of<A>, shape_of<B>>;
+  constexpr std::size_t na = shape_size(shape_of<A>), nb = shape_size(shape_of<B>);
+  using R = result_type_t<algebra_of<A>, T, Plan::shape>;
+  using PA = detail::memory_positions<A>;
+  using PB = detail::memory_positions<B>;
+  using PR = detail::memory_positions<R>;
+  using K = detail::lanes::packed_kernel<T, Plan, Plan::term_count, Plan::size, na, nb, PA, PB, PR>;
+  if constexpr (K::lp.ok) {
+    T out[Plan::size], lane[Plan::size];
+    detail::lanes::packed_emit<K, PA, PB, Plan::size, na, nb>(out, detail::slot_pointers(a), detail::slot_pointers(b));
+    for (std::size_t s = 0; s < Plan::size; ++s) lane[s] = out[PR::pos[s]];
+    long double mag[Plan::size] = {};
+    std::size_t count[Plan::size] = {};
+    const auto pa = detail::slot_pointers(a);
+    const auto pb = detail::slot_pointers(b);
+    for (std::size_t k = 0; k < Plan::term_count; ++k) {
+      const auto& t = Plan::terms[k];
+      mag[t.slot] += std::abs((long double)t.coef * (long double)*pa.p[t.sa] * (long double)*pb.p[t.sb]);
+      ++count[t.slot];
+    }
+    for (std::size_t s = 0; s < Plan::size; ++s) {
+      INFO(name << " (packed), slot " << s << ": lanes " << lane[s] << ", scalar " << scalar[s]);
+      if (!std::isfinite(scalar[s])) {
+        CHECK(std::isnan(lane[s]) == std::isnan(scalar[s]));
+        CHECK((std::isnan(scalar[s]) || lane[s] == scalar[s]));
+      } else {
+        CHECK(std::abs((long double)lane[s] - (long double)scalar[s]) <=
+              2 * (long double)count[s] * std::numeric_limits<T>::epsilon() * mag[s]);
+      }
+    }
+  }
+  return K::lp.ok;
+}
+
 // One product Op of A and B on both back ends, the lane kernel run whether or not the cost rule
 // picks it (it is the back end under test).
 template <class Op, class A, class B>
-void check_product(std::mt19937& g, const char* name, int& kernels) {
+void check_product(std::mt19937& g, const char* name, int& kernels, int& packed) {
   using T = scalar_of<A>;
   using Plan = detail::binary_plan<algebra_of<A>, Op, shape_of<A>, shape_of<B>>;
   if constexpr (Plan::term_count > 0) {
@@ -95,20 +135,24 @@ void check_product(std::mt19937& g, const char* name, int& kernels) {
         detail::emit<T, Plan>(scalar, detail::slot_pointers(a), detail::slot_pointers(b),
                               std::make_index_sequence<Plan::term_count>{});
         expect_same(lane, scalar, Plan::size, name);
+        // the packed kernels of the antiproducts, every shape pair (compile time: not every
+        // product; the geometric products of motors are checked below)
+        if constexpr (std::is_same_v<Op, ops::geometric_antiproduct>)
+          if (check_packed<Op>(a, b, scalar, name) && trial == 0) ++packed;
       }
     }
   }
 }
 
 template <class Op, class T>
-void check_op(std::mt19937& g, const char* op, int& kernels) {
+void check_op(std::mt19937& g, const char* op, int& kernels, int& packed) {
   // every pair of the named 3D types
   const auto row = [&]<class A>(A*) {
-    check_product<Op, A, motor<T>>(g, op, kernels);
-    check_product<Op, A, flector<T>>(g, op, kernels);
-    check_product<Op, A, point<T>>(g, op, kernels);
-    check_product<Op, A, line<T>>(g, op, kernels);
-    check_product<Op, A, plane<T>>(g, op, kernels);
+    check_product<Op, A, motor<T>>(g, op, kernels, packed);
+    check_product<Op, A, flector<T>>(g, op, kernels, packed);
+    check_product<Op, A, point<T>>(g, op, kernels, packed);
+    check_product<Op, A, line<T>>(g, op, kernels, packed);
+    check_product<Op, A, plane<T>>(g, op, kernels, packed);
   };
   row(static_cast<motor<T>*>(nullptr));
   row(static_cast<flector<T>*>(nullptr));
@@ -120,15 +164,16 @@ void check_op(std::mt19937& g, const char* op, int& kernels) {
 template <class T>
 void check_all_products() {
   std::mt19937 g(1234);
-  int kernels = 0;
-  check_op<ops::wedge, T>(g, "wedge", kernels);
-  check_op<ops::antiwedge, T>(g, "antiwedge", kernels);
-  check_op<ops::geometric_product, T>(g, "geometric product", kernels);
-  check_op<ops::geometric_antiproduct, T>(g, "geometric antiproduct", kernels);
-  check_op<ops::dot, T>(g, "dot", kernels);
-  check_op<ops::antidot, T>(g, "antidot", kernels);
+  int kernels = 0, packed = 0;
+  check_op<ops::wedge, T>(g, "wedge", kernels, packed);
+  check_op<ops::antiwedge, T>(g, "antiwedge", kernels, packed);
+  check_op<ops::geometric_product, T>(g, "geometric product", kernels, packed);
+  check_op<ops::geometric_antiproduct, T>(g, "geometric antiproduct", kernels, packed);
+  check_op<ops::dot, T>(g, "dot", kernels, packed);
+  check_op<ops::antidot, T>(g, "antidot", kernels, packed);
   // Most kernels fit the lane form (each column from at most two registers per operand).
   CHECK(kernels >= 100);
+  CHECK(packed >= 20);  // of the 25 geometric antiproducts
 }
 
 motor<double> unit_motor(std::mt19937& g) {
@@ -187,8 +232,9 @@ TEST_CASE("the sandwich's lane form equals its scalar stages", "[lanes]") {
 }
 
 TEST_CASE("transform in float on lanes agrees with the formula in double", "[lanes]") {
-  // transform keeps its formulas (rigid3/lane_transform.hpp says why); the lane form the cost
-  // rule chooses for points and planes is checked directly
+  // transform runs its formulas on lanes (rigid3/lane_formulas.hpp), not the sandwich's lane form
+  // (rigid3/lane_transform.hpp says why); the lane form the cost rule chooses for points and planes
+  // is checked directly
   STATIC_REQUIRE(detail::motion::lane_form_chosen<motor<float>, point<float>>());
   STATIC_REQUIRE(detail::sandwich_plan<rigid3, shape_of<motor<float>>, shape_of<point<float>>>::lane_form<float>::chosen);
   STATIC_REQUIRE(detail::sandwich_plan<rigid3, shape_of<motor<float>>, shape_of<plane<float>>>::lane_form<float>::chosen);
@@ -213,6 +259,89 @@ TEST_CASE("transform in float on lanes agrees with the formula in double", "[lan
     CHECK(rel_error<float>(detail::motion::lane_transform(q, h),
                            plane<double>(sandwich(qr, plane<double>(h.x, h.y, h.z, h.w)))) < 2e-5f);
   }
+}
+
+// The shipped products: where the cost rule picks the packed kernel (the motor product with 16-byte
+// lanes), geometric_antiproduct runs it. On small integers every product and sum is exact in
+// float, so any order of the sums gives the exact value: the product in long double, term by term
+// from Lengyel's table through the scalar kernel.
+TEST_CASE("the motor products that take packed lanes are exact on integers", "[lanes]") {
+  using Plan = detail::binary_plan<rigid3, ops::geometric_antiproduct, shape_of<motor<float>>, shape_of<motor<float>>>;
+  using P = detail::memory_positions<motor<float>>;
+  using K = detail::lanes::packed_kernel<float, Plan, Plan::term_count, Plan::size, 8, 8, P, P, P>;
+  STATIC_REQUIRE(K::lp.ok);
+  STATIC_REQUIRE(Plan::term_count == 48);
+  // with 16-byte lanes: taken, and the hand-SSE form's count, 12 multiplies and 14 shuffles
+  constexpr bool sse = detail::lanes::lane_bytes == 16;
+  STATIC_REQUIRE((!sse || K::chosen_per_item));
+  STATIC_REQUIRE((!sse || K::lp.columns == 12));
+  STATIC_REQUIRE((!sse || K::lp.shuffles == 14));
+  std::mt19937 g(3);
+  std::uniform_int_distribution<int> d(-9, 9);
+  for (int trial = 0; trial < 300; ++trial) {
+    const motor<float> a(float(d(g)), float(d(g)), float(d(g)), float(d(g)), float(d(g)), float(d(g)), float(d(g)), float(d(g)));
+    const motor<float> b(float(d(g)), float(d(g)), float(d(g)), float(d(g)), float(d(g)), float(d(g)), float(d(g)), float(d(g)));
+    const motor<float> c(geometric_antiproduct(a, b));
+    const motor<long double> w(geometric_antiproduct(motor<long double>(a.vx, a.vy, a.vz, a.vw, a.mx, a.my, a.mz, a.mw),
+                                                     motor<long double>(b.vx, b.vy, b.vz, b.vw, b.mx, b.my, b.mz, b.mw)));
+    const motor<float> gp(geometric_product(a, b));
+    const motor<long double> wg(geometric_product(motor<long double>(a.vx, a.vy, a.vz, a.vw, a.mx, a.my, a.mz, a.mw),
+                                                  motor<long double>(b.vx, b.vy, b.vz, b.vw, b.mx, b.my, b.mz, b.mw)));
+    const float got[] = {c.vx, c.vy, c.vz, c.vw, c.mx, c.my, c.mz, c.mw, gp.vx, gp.vy, gp.vz, gp.vw, gp.mx, gp.my, gp.mz, gp.mw};
+    const long double want[] = {w.vx, w.vy, w.vz, w.vw, w.mx, w.my, w.mz, w.mw, wg.vx, wg.vy, wg.vz, wg.vw, wg.mx, wg.my, wg.mz, wg.mw};
+    for (std::size_t k = 0; k < 16; ++k) {
+      INFO("trial " << trial << ", component " << k);
+      CHECK((long double)got[k] == want[k]);
+    }
+  }
+}
+
+// The shipped per-item transforms on lanes (rigid3/lane_formulas.hpp) against the scalar formulas
+// they render (rigid3/transform.hpp's point_motor, line_motor, plane_motor): the same operations
+// lane by lane, so bit for bit where the compiler does not contract, and the formulas' own tests
+// (test_motion, verify/accuracy) then cover them. Unit motors from the screw constructor in
+// double, rounded to T.
+template <class T>
+void check_lane_formulas() {
+  using namespace detail::motion;
+  std::mt19937 g(11);
+  std::uniform_real_distribution<double> d(-10, 10);
+  for (int trial = 0; trial < 300; ++trial) {
+    const motor<double> qd = unit_motor(g);
+    const motor<T> q(T(qd.vx), T(qd.vy), T(qd.vz), T(qd.vw), T(qd.mx), T(qd.my), T(qd.mz), T(qd.mw));
+    const point<T> p(T(d(g)), T(d(g)), T(d(g)), trial % 3 == 0 ? T(0) : T(d(g)));
+    const line<T> l(T(d(g)), T(d(g)), T(d(g)), T(d(g)), T(d(g)), T(d(g)));
+    const plane<T> h(T(d(g)), T(d(g)), T(d(g)), T(d(g)));
+    const auto k = parts<T>(q);
+    const point<T> ps = point_motor(k, {p.x, p.y, p.z}, p.w), pl = point_motor_lanes(q, p);
+    const line<T> ls = line_motor<false>(k, {l.vx, l.vy, l.vz}, {l.mx, l.my, l.mz}), ll = line_motor_lanes(q, l);
+    const plane<T> hs = plane_motor<false>(k, {h.x, h.y, h.z}, h.w), hl = plane_motor_lanes(q, h);
+    const T pa[] = {pl.x, pl.y, pl.z, pl.w}, pb[] = {ps.x, ps.y, ps.z, ps.w};
+    const T la[] = {ll.vx, ll.vy, ll.vz, ll.mx, ll.my, ll.mz}, lb[] = {ls.vx, ls.vy, ls.vz, ls.mx, ls.my, ls.mz};
+    const T ha[] = {hl.x, hl.y, hl.z, hl.w}, hb[] = {hs.x, hs.y, hs.z, hs.w};
+    expect_same(pa, pb, 4, "point on lanes");
+    expect_same(la, lb, 6, "line on lanes");
+    expect_same(ha, hb, 4, "plane on lanes");
+    // and transform() runs them where the rule takes them (the formulas elsewhere)
+    const point<T> pt = transform(q, p);
+    const line<T> lt = transform(q, l);
+    const plane<T> ht = transform(q, h);
+    CHECK(std::memcmp(&pt, lanes_taken<T, T, point_lane_cost>() ? &pl : &ps, sizeof pt) == 0);
+    CHECK(std::memcmp(&lt, lanes_taken<T, T, line_lane_cost>() ? &ll : &ls, sizeof lt) == 0);
+    CHECK(std::memcmp(&ht, lanes_taken<T, T, plane_lane_cost>() ? &hl : &hs, sizeof ht) == 0);
+  }
+}
+
+TEST_CASE("the per-item transforms on lanes equal the scalar formulas", "[lanes]") {
+  using namespace detail::motion;
+  // the cost rule takes the point and the line (and the plane)
+  STATIC_REQUIRE(lanes_taken<float, float, point_lane_cost>());
+  STATIC_REQUIRE(lanes_taken<float, float, line_lane_cost>());
+  STATIC_REQUIRE(lanes_taken<float, float, plane_lane_cost>());
+  STATIC_REQUIRE(!lanes_taken<float, double, point_lane_cost>());
+  STATIC_REQUIRE(!lanes_taken<rga_test::counted, rga_test::counted, point_lane_cost>());
+  check_lane_formulas<float>();
+  if constexpr (lane_formula_scalar<double>) check_lane_formulas<double>();
 }
 
 TEST_CASE("constant evaluation takes the scalar kernels", "[lanes]") {
