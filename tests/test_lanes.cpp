@@ -334,10 +334,16 @@ void check_lane_formulas() {
 
 TEST_CASE("the per-item transforms on lanes equal the scalar formulas", "[lanes]") {
   using namespace detail::motion;
-  // the cost rule takes the point and the line (and the plane)
-  STATIC_REQUIRE(lanes_taken<float, float, point_lane_cost>());
-  STATIC_REQUIRE(lanes_taken<float, float, line_lane_cost>());
-  STATIC_REQUIRE(lanes_taken<float, float, plane_lane_cost>());
+  // the per-item rule: with 16-byte lanes fewer weighted operations than the formula takes all
+  // three; with wider lanes (where the compiler vectorizes the formula across items) at most half,
+  // which none of them is
+  constexpr bool sse = detail::lanes::lane_bytes == 16;
+  STATIC_REQUIRE(lanes_taken<float, float, point_lane_cost>() == sse);
+  STATIC_REQUIRE(lanes_taken<float, float, line_lane_cost>() == sse);
+  STATIC_REQUIRE(lanes_taken<float, float, plane_lane_cost>() == sse);
+  // 8 shuffles and 17 other operations weigh 33: under 34 at 16 bytes, at most half of 66 wider
+  STATIC_REQUIRE(detail::lanes::per_item_lanes_pay(8, 17, sse ? 34 : 66));
+  STATIC_REQUIRE(!detail::lanes::per_item_lanes_pay(8, 17, sse ? 33 : 65));
   STATIC_REQUIRE(!lanes_taken<float, double, point_lane_cost>());
   STATIC_REQUIRE(!lanes_taken<rga_test::counted, rga_test::counted, point_lane_cost>());
   check_lane_formulas<float>();

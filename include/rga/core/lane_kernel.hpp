@@ -683,14 +683,9 @@ struct packed_kernel {
     else
       return lane_plan_data<NT>{false};
   }();
-  // The per-item rule: fewer operations than the scalar kernel with shuffles counted twice (x86
-  // cores have half as many shuffle ports as floating-point ones), and with lanes wider than 16
-  // bytes at most half as many: there compilers vectorize a loop of scalar kernels across items
-  // (bench/lanes.cpp, -O3 -march=native: the motor product 1.66 ns scalar, 2.97 packed in 32-byte
-  // lanes), while with SSE2 alone they do not (-O2: 9.3 ns scalar, 3.4 packed).
-  static constexpr std::size_t weighted = lp.lane_cost + lp.shuffles;
+  // The per-item rule (per_item_lanes_pay, core/lanes.hpp); lane_cost counts the shuffles once.
   static constexpr bool chosen_per_item =
-      lane_kernel_scalar<T> && lp.ok && (lane_bytes == 16 ? weighted < lp.scalar_cost : 2 * weighted <= lp.scalar_cost);
+      lane_kernel_scalar<T> && lp.ok && per_item_lanes_pay(lp.shuffles, lp.lane_cost - lp.shuffles, lp.scalar_cost);
   using V = typename vector_of<T, W>::type;
   using M = typename vector_of<T, W>::mask_type;
   static constexpr std::size_t out_regs = lp.out_regs, a_regs = lp.a_regs, b_regs = lp.b_regs == 0 ? 1 : lp.b_regs;

@@ -14,6 +14,19 @@ namespace detail::lanes {
 // Lanes: a GCC/Clang vector of the target's widest registers (RGA_LANE_BYTES, core/config.hpp:
 // 16 bytes with SSE2, 32 with AVX, 64 with AVX-512). Vector extensions cost nothing to include
 // (<experimental/simd> is a heavy parse for every TU) and do not depend on the optimizer's cost model.
+
+// The rule for a kernel called once per item in the caller's loop (a product, a transform): lanes
+// pay when their operations, shuffles counted twice (x86 cores have half as many shuffle ports as
+// floating-point ones), are fewer than the scalar form's, and with lanes wider than 16 bytes at
+// most half as many: there compilers vectorize a loop of scalar kernels across items
+// (bench/lanes.cpp, -O3 -march=native: the motor product 1.66 ns scalar, 2.97 packed in 32-byte
+// lanes; the plane transform 2.2 times its formula), while with SSE2 alone they do not (-O2: the
+// motor product 9.3 ns scalar, 3.4 packed).
+[[nodiscard]] constexpr bool per_item_lanes_pay(std::size_t shuffles, std::size_t others, std::size_t scalar_ops) {
+  const std::size_t weighted = 2 * shuffles + others;
+  return RGA_LANE_BYTES == 16 ? weighted < scalar_ops : 2 * weighted <= scalar_ops;
+}
+
 #if RGA_LANE_BYTES > 0
 #define RGA_HAVE_LANES 1
 inline constexpr std::size_t lane_bytes = RGA_LANE_BYTES;

@@ -13,9 +13,9 @@
 //   point: 8 shuffles, 2 ands, 15 arithmetic (33 with shuffles counted twice), formula 43;
 //   plane: 13 shuffles, 2 ands, 20 arithmetic (48), formula 50;
 //   line: 22 shuffles, 2 ands, 30 arithmetic (76), formula 90.
-// transform() takes a lane form where that weighted count (shuffles twice, as the products' rule
-// counts them) is below the formula's: all three, for float, and for double where the target has
-// 32-byte lanes.
+// transform() takes a lane form where the products' per-item rule (lanes::per_item_lanes_pay)
+// says lanes pay: with 16-byte lanes (SSE2) all three, for float; with wider lanes none (the
+// compiler vectorizes the formulas across a loop's items, and the plane lost 2.2x there).
 #pragma once
 
 #include <cstring>
@@ -168,11 +168,12 @@ template <class T>
 inline constexpr bool lane_formula_scalar = false;
 #endif
 
-// The cost rule (header comment): vector operations with shuffles counted twice against the
-// formula's multiplies and adds; loads and stores not counted (fewer on lanes).
+// The cost rule (header comment): the per-item rule of the products (lanes::per_item_lanes_pay)
+// on the vector operations against the formula's multiplies and adds; loads and stores not counted
+// (fewer on lanes).
 struct lane_formula_cost {
-  int shuffles, other, formula;
-  [[nodiscard]] constexpr bool taken() const { return 2 * shuffles + other < formula; }
+  std::size_t shuffles, other, formula;
+  [[nodiscard]] constexpr bool taken() const { return lanes::per_item_lanes_pay(shuffles, other, formula); }
 };
 inline constexpr lane_formula_cost point_lane_cost{8, 17, 43}, plane_lane_cost{13, 22, 50}, line_lane_cost{22, 32, 90};
 template <class A, class B, const lane_formula_cost& Cost>
