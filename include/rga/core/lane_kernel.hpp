@@ -112,8 +112,11 @@ struct lane_plan_data {
 // The lane plan of nt terms into out_count result positions (slot s at slot_pos[s] if
 // remap_slots, else s), operand a of na positions (slot i at a_pos[i] if remap_a, else i), b of
 // nb, W lanes. Pos bounds out_count. (Flags, not null pointers: GCC with -fsanitize=undefined
-// does not take a pointer's comparison with null as a constant.)
-template <std::size_t Cols, std::size_t Pos>
+// does not take a pointer's comparison with null as a constant.) Store = false: the costs and the
+// column count only, in a plan without columns (Cols = 0), which is what the cost rule reads; the
+// columns of a kernel that stays scalar are never built (in g++'s evaluator a plan of 64 columns
+// costs more to fill than to decide).
+template <std::size_t Cols, std::size_t Pos, bool Store = true, std::size_t Terms = Cols>
 [[nodiscard]] constexpr lane_plan_data<Cols> plan_lanes(const kernel_term* t, std::size_t nt, std::size_t out_count,
                                                         std::size_t na, std::size_t nb, std::size_t W,
                                                         const std::uint32_t* slot_pos, bool remap_slots,
@@ -132,7 +135,7 @@ template <std::size_t Cols, std::size_t Pos>
   if (!p.ok) return p;
   // each position's terms, in list order
   std::size_t count[Pos == 0 ? 1 : Pos] = {}, start[Pos == 0 ? 1 : Pos] = {};
-  std::uint32_t order[Cols == 0 ? 1 : Cols] = {};
+  std::uint32_t order[Terms == 0 ? 1 : Terms] = {};
   const auto pos_of = [&](std::size_t k) -> std::size_t { return remap_slots ? slot_pos[t[k].slot] : t[k].slot; };
   for (std::size_t k = 0; k < nt; ++k) ++count[pos_of(k)];
   for (std::size_t q = 1; q < out_count; ++q) start[q] = start[q - 1] + count[q - 1];
@@ -227,7 +230,10 @@ template <std::size_t Cols, std::size_t Pos>
       p.shuffles += sa + sb;
       cost += sa + sb + (c.a_keep ? 1 : 0) + (p.binary && c.b_keep ? 1 : 0) + (c.masked ? 1 : 0) +
               (p.binary ? 1 : 0) + (c.starts ? 0 : 1) + (c.sign == 1 || (c.sign == -1 && !c.starts) ? 0 : 1);
-      p.cols[p.columns++] = c;
+      if constexpr (Store)
+        p.cols[p.columns++] = c;
+      else
+        ++p.columns;
     }
   }
   p.lane_cost = cost;
@@ -264,10 +270,14 @@ struct lane_kernel {
     else
       return APos::pos.data();
   }
+  // The costs alone (what the rules below read), and the whole plan with its columns, built only
+  // where a kernel is emitted on lanes or laid out by them.
+  static constexpr lane_plan_data<0> cost = plan_lanes<0, NOut, false, NT>(L::terms, NT, NOut, NA, NB, W, slot_pos(),
+                                                                       !std::is_void_v<SlotPos>, a_pos(), !std::is_void_v<APos>, AFree);
   static constexpr lane_plan_data<NT> lp = plan_lanes<NT, NOut>(L::terms, NT, NOut, NA, NB, W, slot_pos(),
                                                                 !std::is_void_v<SlotPos>, a_pos(), !std::is_void_v<APos>, AFree);
   // The cost rule (see the header comment): fewer operations than the scalar form.
-  static constexpr bool chosen = lane_kernel_scalar<T> && lp.ok && lp.lane_cost < lp.scalar_cost;
+  static constexpr bool chosen = lane_kernel_scalar<T> && cost.ok && cost.lane_cost < cost.scalar_cost;
   // The rule for a kernel called once per item in the caller's loop (the products): at most half
   // the scalar operations with shuffles counted twice. Compilers vectorize a loop of scalar
   // kernels across items (four to sixteen per vector), which lanes within one item do not; and x86
@@ -276,10 +286,10 @@ struct lane_kernel {
   // scalar kernel in a plain loop at -O3 -march=native and 0.65 times it where the loop was not
   // vectorized).
   static constexpr bool chosen_per_item =
-      lane_kernel_scalar<T> && lp.ok && 2 * (lp.lane_cost + lp.shuffles) <= lp.scalar_cost;
+      lane_kernel_scalar<T> && cost.ok && 2 * (cost.lane_cost + cost.shuffles) <= cost.scalar_cost;
   using V = typename vector_of<T, W>::type;
   using M = typename vector_of<T, W>::mask_type;
-  static constexpr std::size_t out_regs = lp.out_regs, a_regs = lp.a_regs, b_regs = lp.b_regs == 0 ? 1 : lp.b_regs;
+  static constexpr std::size_t out_regs = cost.out_regs, a_regs = cost.a_regs, b_regs = cost.b_regs == 0 ? 1 : cost.b_regs;
 };
 
 // Term list L (N terms) with its result slots moved to Pos::pos[slot]: the scalar back end's form

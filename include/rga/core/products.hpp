@@ -37,8 +37,8 @@ struct plan_data {
 // no instantiation. Written for the compilers' constant evaluators: plain arrays (no operator[]
 // calls), builtins for the bit scans, two passes over the operand blade pairs (count, place).
 template <std::size_t Cap, std::size_t NB>
-[[nodiscard]] constexpr plan_data<Cap> compute_plan(const table_entry* table, const shape_t* rows, shape_t sa, shape_t sb,
-                                      bool binary, shape_t keep) {
+[[nodiscard]] constexpr plan_data<Cap> compute_plan(const table_entry* table, shape_t sa, shape_t sb, bool binary,
+                                                    shape_t keep) {
   struct found {  // no default member initializers: the array is not zero-filled first
     std::uint8_t i, j, index;
     int coef;
@@ -59,11 +59,12 @@ template <std::size_t Cap, std::size_t NB>
     const std::size_t a = static_cast<std::size_t>(__builtin_ctzll(x));
     const std::size_t before = n;
     if (binary) {
-      // Only the blades b of sb whose product with a is non-zero (rows[a], from the table).
-      for (shape_t y = rows[a] & sb; y != 0; y &= y - 1) {
-        const std::size_t b = static_cast<std::size_t>(__builtin_ctzll(y));
-        const auto j = static_cast<std::uint8_t>(__builtin_popcountll(sb & ((shape_t{2} << b) - 1)) - 1);
-        add(j, table[a * NB + b], y & (~y + 1));
+      // Every blade b of sb, the vanishing products skipped: a table of non-zero rows per
+      // operation (nonzero_rows) would cost more to build than the plans of a small TU save.
+      std::uint8_t j = 0;
+      for (shape_t y = sb; y != 0; y &= y - 1, ++j) {
+        const table_entry& e = table[a * NB + static_cast<std::size_t>(__builtin_ctzll(y))];
+        if (e.coef != 0) add(j, e, y & (~y + 1));
       }
     } else if (table[a].coef != 0) {
       add(0, table[a], 0);
@@ -91,8 +92,8 @@ template <std::size_t Cap, std::size_t NB>
   return p;
 }
 
-// For a binary table: rows[a] = the blades b with a non-zero product a (op) b, so that a plan
-// visits only the pairs that give a term (a dot product of two motors: 8 pairs of 64).
+// For a binary table: rows[a] = the blades b with a non-zero product a (op) b, so that a walk
+// over products visits only the pairs that give a term (expr/expand.hpp).
 template <class Op, class Alg>
 inline constexpr auto nonzero_rows = [] {
   std::array<shape_t, blade_count<Alg>> r{};
@@ -111,7 +112,7 @@ template <class Alg, class Op, shape_t SA, shape_t SB, shape_t Keep, bool Binary
 struct product_plan {
   static constexpr plan_data<shape_size(SA) * (Binary ? shape_size(SB) : 1)> data =
       compute_plan<shape_size(SA) * (Binary ? shape_size(SB) : 1), blade_count<Alg>>(
-          Op::template table<Alg>.data(), nonzero_rows<Op, Alg>.data(), SA, SB, Binary, Keep);
+          Op::template table<Alg>.data(), SA, SB, Binary, Keep);
   static constexpr shape_t shape = data.shape;
   static constexpr std::size_t size = shape_size(shape);
   // The operand blades that reach a kept result blade (what a lazy operand must compute).

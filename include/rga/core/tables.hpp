@@ -27,28 +27,35 @@ using unary_table = std::array<table_entry, blade_count<A>>;
 // before; the umbrella header builds about a dozen tables.)
 
 // Sign of reordering canonical(a) canonical(b) into ascending order: each vector of b passes
-// every vector of a with a larger index.
+// every vector of a with a larger index, so the parity of the swaps is that of the vectors of a
+// above an odd number of vectors of b: the bits of a in the prefix parity of b shifted up by one
+// (no loop: n <= 6 needs shifts up to 4).
 [[nodiscard]] constexpr int reorder_sign(std::uint32_t a, std::uint32_t b) {
-  int swaps = 0;
-  for (std::uint32_t x = b; x != 0; x &= x - 1) swaps += std::popcount(a >> (std::countr_zero(x) + 1));
-  return (swaps % 2) ? -1 : 1;
+  std::uint32_t above = b << 1;  // bit m: the parity of b's vectors below m
+  above ^= above << 1;
+  above ^= above << 2;
+  above ^= above << 4;
+  return (std::popcount(a & above) & 1) ? -1 : 1;
 }
 
-// The basis of A in plain arrays: mask, sign and (by mask) index of each blade, and the metric.
+// The basis of A in plain arrays: mask, sign and (by mask) index of each blade, and the product
+// of the metric entries of each set of vectors (by mask).
 template <algebra_descriptor A>
 struct flat_basis {
   std::uint32_t mask[blade_count<A>];
   int sign[blade_count<A>];
   std::uint8_t index_of_mask[blade_count<A>];
-  int metric[A::dim];
+  int metric_of_mask[blade_count<A>];
 
-  constexpr flat_basis() : mask{}, sign{}, index_of_mask{}, metric{} {
+  constexpr flat_basis() : mask{}, sign{}, index_of_mask{}, metric_of_mask{} {
+    metric_of_mask[0] = 1;
     for (std::size_t i = 0; i < blade_count<A>; ++i) {
       mask[i] = A::basis.blades[i].mask;
       sign[i] = A::basis.blades[i].sign;
       index_of_mask[i] = A::basis.index_of_mask[i];
+      // a set of vectors: its lowest vector's entry times the rest's product (already computed)
+      if (i != 0) metric_of_mask[i] = A::metric[static_cast<std::size_t>(std::countr_zero(i))] * metric_of_mask[i & (i - 1)];
     }
-    for (std::size_t v = 0; v < A::dim; ++v) metric[v] = A::metric[v];
   }
 
   // Product of named blades i and j under the geometric product (or, with exterior = true, the
@@ -56,11 +63,11 @@ struct flat_basis {
   [[nodiscard]] constexpr table_entry product(std::size_t i, std::size_t j, bool exterior) const {
     const std::uint32_t common = mask[i] & mask[j];
     if (exterior && common) return {};
-    int coef = sign[i] * sign[j] * reorder_sign(mask[i], mask[j]);
-    for (std::uint32_t c = common; c != 0; c &= c - 1) coef *= metric[std::countr_zero(c)];
+    const int coef = metric_of_mask[common];
     if (coef == 0) return {};
     const std::uint8_t k = index_of_mask[mask[i] ^ mask[j]];
-    return {coef * sign[k], k};  // canonical(result) = sign * named(result)
+    // canonical(result) = sign * named(result)
+    return {sign[i] * sign[j] * reorder_sign(mask[i], mask[j]) * coef * sign[k], k};
   }
 };
 
@@ -76,10 +83,7 @@ template <algebra_descriptor A>
 
 // Complements: u ^ right(u) = antiscalar, left(u) ^ u = antiscalar.
 template <algebra_descriptor A>
-[[nodiscard]] constexpr unary_table<A> make_complement_table(bool right) {
-  const flat_basis<A> basis{};
-  unary_table<A> t{};
-  table_entry* const out = t.data();
+constexpr void fill_complement_table(const flat_basis<A>& basis, bool right, table_entry* out) {
   constexpr std::uint32_t all = blade_count<A> - 1;
   for (std::size_t i = 0; i < blade_count<A>; ++i) {
     const std::uint8_t k = basis.index_of_mask[all ^ basis.mask[i]];
@@ -87,6 +91,12 @@ template <algebra_descriptor A>
     // w.coef is +-1 times the antiscalar; the complement is (1/w.coef) blade k = w.coef blade k.
     out[i] = {w.coef, k};
   }
+}
+template <algebra_descriptor A>
+[[nodiscard]] constexpr unary_table<A> make_complement_table(bool right) {
+  const flat_basis<A> basis{};
+  unary_table<A> t{};
+  fill_complement_table<A>(basis, right, t.data());
   return t;
 }
 
@@ -105,19 +115,20 @@ template <algebra_descriptor A>
   return t;
 }
 
-// De Morgan: left(op(right(a), right(b))), the anti-operation of a binary table.
+// De Morgan: left(op(right(a), right(b))), the anti-operation of the geometric (or, exterior =
+// true, the wedge) product, computed directly rather than from that product's table, which a
+// TU using only the antiproduct then never builds.
 template <algebra_descriptor A>
-[[nodiscard]] constexpr binary_table<A> make_anti_table(const binary_table<A>& op) {
-  const auto right = make_complement_table<A>(true);
-  const auto left = make_complement_table<A>(false);
-  const table_entry* const r = right.data();
-  const table_entry* const l = left.data();
-  const table_entry* const ops = op.data();
+[[nodiscard]] constexpr binary_table<A> make_anti_product_table(bool exterior) {
+  const flat_basis<A> basis{};
+  table_entry r[blade_count<A>], l[blade_count<A>];
+  fill_complement_table<A>(basis, true, r);
+  fill_complement_table<A>(basis, false, l);
   binary_table<A> t{};
   table_entry* const out = t.data();
   for (std::size_t i = 0; i < blade_count<A>; ++i)
     for (std::size_t j = 0; j < blade_count<A>; ++j) {
-      const table_entry p = ops[r[i].index * blade_count<A> + r[j].index];
+      const table_entry p = basis.product(r[i].index, r[j].index, exterior);
       if (p.coef == 0) continue;
       out[i * blade_count<A> + j] = {r[i].coef * r[j].coef * p.coef * l[p.index].coef, l[p.index].index};
     }
@@ -145,12 +156,9 @@ template <algebra_descriptor A>
   const flat_basis<A> basis{};
   unary_table<A> t{};
   table_entry* const out = t.data();
-  for (std::size_t i = 0; i < blade_count<A>; ++i) {
-    int coef = 1;
-    for (std::size_t v = 0; v < A::dim; ++v)
-      if (((basis.mask[i] >> v) & 1u) != static_cast<unsigned>(anti)) coef *= basis.metric[v];
-    out[i] = {coef, static_cast<std::uint8_t>(i)};
-  }
+  constexpr std::uint32_t all = blade_count<A> - 1;
+  for (std::size_t i = 0; i < blade_count<A>; ++i)
+    out[i] = {basis.metric_of_mask[anti ? all ^ basis.mask[i] : basis.mask[i]], static_cast<std::uint8_t>(i)};
   return t;
 }
 
@@ -185,11 +193,11 @@ struct geometric_product {
 };
 struct antiwedge {
   template <algebra_descriptor A>
-  static constexpr auto table = detail::make_anti_table<A>(wedge::table<A>);
+  static constexpr auto table = detail::make_anti_product_table<A>(true);
 };
 struct geometric_antiproduct {
   template <algebra_descriptor A>
-  static constexpr auto table = detail::make_anti_table<A>(geometric_product::table<A>);
+  static constexpr auto table = detail::make_anti_product_table<A>(false);
 };
 struct dot {
   template <algebra_descriptor A>
