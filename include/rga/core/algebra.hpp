@@ -42,15 +42,18 @@ inline void invalid_basis_name() {}
 
 [[nodiscard]] constexpr int grade_of(std::uint32_t mask) { return std::popcount(mask); }
 
-// Parses "1" or "e<digits>" into a blade of an n-dimensional algebra.
-[[nodiscard]] constexpr blade_info parse_blade(std::string_view s, std::size_t n) {
+// Parses "1" or "e<digits>" into a blade of an n-dimensional algebra. (Reads the characters
+// through a pointer: in g++'s constant evaluator each string_view member call is a call.)
+[[nodiscard]] constexpr blade_info parse_blade(std::string_view name, std::size_t n) {
+  const char* const s = name.data();
+  const std::size_t size = name.size();
   blade_info b;
-  if (s.size() >= max_name) invalid_basis_name();
-  for (std::size_t i = 0; i < s.size(); ++i) b.name[i] = s[i];
-  if (s == "1") return b;
-  if (s.size() < 2 || s[0] != 'e') invalid_basis_name();
+  if (size >= max_name) invalid_basis_name();
+  for (std::size_t i = 0; i < size; ++i) b.name[i] = s[i];
+  if (size == 1 && s[0] == '1') return b;
+  if (size < 2 || s[0] != 'e') invalid_basis_name();
   int inversions = 0;
-  for (std::size_t i = 1; i < s.size(); ++i) {
+  for (std::size_t i = 1; i < size; ++i) {
     const int v = s[i] - '1';
     if (v < 0 || v >= static_cast<int>(n)) invalid_basis_name();
     if (b.mask & (1u << v)) invalid_basis_name();  // repeated vector
@@ -154,17 +157,23 @@ inline constexpr shape_t full_shape = blade_count<A> == 64 ? ~shape_t{0} : (shap
 // look up every member this way at compile time).
 template <algebra_descriptor A>
 [[nodiscard]] constexpr int blade_index(std::string_view name) {
+  const char* const s = name.data();  // plain reads, as in parse_blade
+  const std::size_t n = name.size();
   std::uint32_t mask = 0;
-  if (name != "1") {
-    if (name.size() < 2 || name[0] != 'e') return -1;
-    for (std::size_t i = 1; i < name.size(); ++i) {
-      const int v = name[i] - '1';
+  if (n != 1 || s[0] != '1') {
+    if (n < 2 || s[0] != 'e') return -1;
+    for (std::size_t i = 1; i < n; ++i) {
+      const int v = s[i] - '1';
       if (v < 0 || v >= static_cast<int>(A::dim) || (mask >> v) & 1u) return -1;
       mask |= 1u << v;
     }
   }
   const std::size_t i = A::basis.index_of_mask[mask];
-  return A::basis.blades[i].view() == name ? static_cast<int>(i) : -1;
+  const char* const spelled = A::basis.blades[i].name.data();
+  if (n >= detail::max_name || spelled[n] != '\0') return -1;
+  for (std::size_t k = 0; k < n; ++k)
+    if (spelled[k] != s[k]) return -1;
+  return static_cast<int>(i);
 }
 
 // The name of A's basis blade `index` ("1", "e1", "e41", ..., in A's spelling).

@@ -48,26 +48,20 @@ template <std::size_t Cap, std::size_t NB>
   std::uint16_t positives[NB] = {}, totals[NB] = {};
   std::size_t n = 0;
   std::uint8_t i = 0;
-  const auto add = [&](std::uint8_t j, const table_entry& e, shape_t y) {
-    if (!((keep >> e.index) & 1u)) return;
-    all[n++] = {i, j, e.index, e.coef};
-    p.needed_b |= y;
-    ++totals[e.index];
-    if (e.coef > 0) ++positives[e.index];
-  };
   for (shape_t x = sa; x != 0; x &= x - 1, ++i) {
     const std::size_t a = static_cast<std::size_t>(__builtin_ctzll(x));
     const std::size_t before = n;
-    if (binary) {
-      // Every blade b of sb, the vanishing products skipped: a table of non-zero rows per
-      // operation (nonzero_rows) would cost more to build than the plans of a small TU save.
-      std::uint8_t j = 0;
-      for (shape_t y = sb; y != 0; y &= y - 1, ++j) {
-        const table_entry& e = table[a * NB + static_cast<std::size_t>(__builtin_ctzll(y))];
-        if (e.coef != 0) add(j, e, y & (~y + 1));
-      }
-    } else if (table[a].coef != 0) {
-      add(0, table[a], 0);
+    // Every blade b of sb (one pass for a unary map), the vanishing and the unkept products
+    // skipped: a table of non-zero rows per operation (nonzero_rows) would cost more to build
+    // than the plans of a small TU save. No helper lambda: a call is a step of the evaluator.
+    std::uint8_t j = 0;
+    for (shape_t y = binary ? sb : 1; y != 0; y &= y - 1, ++j) {
+      const table_entry e = table[binary ? a * NB + static_cast<std::size_t>(__builtin_ctzll(y)) : a];
+      if (e.coef == 0 || !((keep >> e.index) & 1u)) continue;
+      all[n++] = {i, j, e.index, e.coef};
+      if (binary) p.needed_b |= y & (~y + 1);
+      ++totals[e.index];
+      if (e.coef > 0) ++positives[e.index];
     }
     if (n != before) p.needed_a |= x & (~x + 1);
   }
