@@ -37,7 +37,7 @@ struct plan_data {
 // no instantiation. Written for the compilers' constant evaluators: plain arrays (no operator[]
 // calls), builtins for the bit scans, two passes over the operand blade pairs (count, place).
 template <std::size_t Cap, std::size_t NB>
-[[nodiscard]] constexpr plan_data<Cap> compute_plan(const table_entry* table, shape_t sa, shape_t sb, bool binary,
+[[nodiscard]] constexpr plan_data<Cap> compute_plan(const table_entry* table, const shape_t* rows, shape_t sa, shape_t sb, bool binary,
                                                     shape_t keep) {
   struct found {  // no default member initializers: the array is not zero-filled first
     std::uint8_t i, j, index;
@@ -51,12 +51,14 @@ template <std::size_t Cap, std::size_t NB>
   for (shape_t x = sa; x != 0; x &= x - 1, ++i) {
     const std::size_t a = static_cast<std::size_t>(__builtin_ctzll(x));
     const std::size_t before = n;
-    // Every blade b of sb (one pass for a unary map), the vanishing and the unkept products
-    // skipped: a table of non-zero rows per operation (nonzero_rows) would cost more to build
-    // than the plans of a small TU save. No helper lambda: a call is a step of the evaluator.
-    std::uint8_t j = 0;
-    for (shape_t y = binary ? sb : 1; y != 0; y &= y - 1, ++j) {
-      const table_entry e = table[binary ? a * NB + static_cast<std::size_t>(__builtin_ctzll(y)) : a];
+    // The blades b of sb whose product with a is non-zero (rows[a], from the table; one pass
+    // for a unary map), the unkept products skipped. No helper lambda: a call is a step of the
+    // evaluator. (Scanning every pair instead of building rows saves 0.03 G on a TU with one
+    // product but costs more on TUs with many sparse ones.)
+    for (shape_t y = binary ? rows[a] & sb : 1; y != 0; y &= y - 1) {
+      const std::size_t b = static_cast<std::size_t>(__builtin_ctzll(y));
+      const auto j = binary ? static_cast<std::uint8_t>(__builtin_popcountll(sb & ((shape_t{2} << b) - 1)) - 1) : std::uint8_t{0};
+      const table_entry e = table[binary ? a * NB + b : a];
       if (e.coef == 0 || !((keep >> e.index) & 1u)) continue;
       all[n++] = {i, j, e.index, e.coef};
       if (binary) p.needed_b |= y & (~y + 1);
@@ -86,8 +88,9 @@ template <std::size_t Cap, std::size_t NB>
   return p;
 }
 
-// For a binary table: rows[a] = the blades b with a non-zero product a (op) b, so that a walk
-// over products visits only the pairs that give a term (expr/expand.hpp).
+// For a binary table: rows[a] = the blades b with a non-zero product a (op) b, so that a plan
+// (and expr/expand.hpp) visits only the pairs that give a term (a dot product of two motors: 8
+// pairs of 64).
 template <class Op, class Alg>
 inline constexpr auto nonzero_rows = [] {
   std::array<shape_t, blade_count<Alg>> r{};
@@ -106,7 +109,7 @@ template <class Alg, class Op, shape_t SA, shape_t SB, shape_t Keep, bool Binary
 struct product_plan {
   static constexpr plan_data<shape_size(SA) * (Binary ? shape_size(SB) : 1)> data =
       compute_plan<shape_size(SA) * (Binary ? shape_size(SB) : 1), blade_count<Alg>>(
-          Op::template table<Alg>.data(), SA, SB, Binary, Keep);
+          Op::template table<Alg>.data(), nonzero_rows<Op, Alg>.data(), SA, SB, Binary, Keep);
   static constexpr shape_t shape = data.shape;
   static constexpr std::size_t size = shape_size(shape);
   // The operand blades that reach a kept result blade (what a lazy operand must compute).
