@@ -38,8 +38,8 @@ struct plan_data {
 // no instantiation. Written for the compilers' constant evaluators: plain arrays (no operator[]
 // calls), builtins for the bit scans, two passes over the operand blade pairs (count, place).
 template <std::size_t Cap, std::size_t NB>
-[[nodiscard]] constexpr plan_data<Cap> compute_plan(const table_entry* table, const shape_t* rows, shape_t sa, shape_t sb,
-                                      bool binary, shape_t keep) {
+[[nodiscard]] constexpr plan_data<Cap> compute_plan(const table_entry* table, const shape_t* rows, shape_t sa, shape_t sb, bool binary,
+                                                    shape_t keep) {
   struct found {  // no default member initializers: the array is not zero-filled first
     std::uint8_t i, j, index;
     int coef;
@@ -49,25 +49,22 @@ template <std::size_t Cap, std::size_t NB>
   std::uint16_t positives[NB] = {}, totals[NB] = {};
   std::size_t n = 0;
   std::uint8_t i = 0;
-  const auto add = [&](std::uint8_t j, const table_entry& e, shape_t y) {
-    if (!((keep >> e.index) & 1u)) return;
-    all[n++] = {i, j, e.index, e.coef};
-    p.needed_b |= y;
-    ++totals[e.index];
-    if (e.coef > 0) ++positives[e.index];
-  };
   for (shape_t x = sa; x != 0; x &= x - 1, ++i) {
     const std::size_t a = static_cast<std::size_t>(__builtin_ctzll(x));
     const std::size_t before = n;
-    if (binary) {
-      // Only the blades b of sb whose product with a is non-zero (rows[a], from the table).
-      for (shape_t y = rows[a] & sb; y != 0; y &= y - 1) {
-        const std::size_t b = static_cast<std::size_t>(__builtin_ctzll(y));
-        const auto j = static_cast<std::uint8_t>(__builtin_popcountll(sb & ((shape_t{2} << b) - 1)) - 1);
-        add(j, table[a * NB + b], y & (~y + 1));
-      }
-    } else if (table[a].coef != 0) {
-      add(0, table[a], 0);
+    // The blades b of sb whose product with a is non-zero (rows[a], from the table; one pass
+    // for a unary map), the unkept products skipped. No helper lambda: a call is a step of the
+    // evaluator. (Scanning every pair instead of building rows saves 0.03 G on a TU with one
+    // product but costs more on TUs with many sparse ones.)
+    for (shape_t y = binary ? rows[a] & sb : 1; y != 0; y &= y - 1) {
+      const std::size_t b = static_cast<std::size_t>(__builtin_ctzll(y));
+      const auto j = binary ? static_cast<std::uint8_t>(__builtin_popcountll(sb & ((shape_t{2} << b) - 1)) - 1) : std::uint8_t{0};
+      const table_entry e = table[binary ? a * NB + b : a];
+      if (e.coef == 0 || !((keep >> e.index) & 1u)) continue;
+      all[n++] = {i, j, e.index, e.coef};
+      if (binary) p.needed_b |= y & (~y + 1);
+      ++totals[e.index];
+      if (e.coef > 0) ++positives[e.index];
     }
     if (n != before) p.needed_a |= x & (~x + 1);
   }
@@ -93,7 +90,8 @@ template <std::size_t Cap, std::size_t NB>
 }
 
 // For a binary table: rows[a] = the blades b with a non-zero product a (op) b, so that a plan
-// visits only the pairs that give a term (a dot product of two motors: 8 pairs of 64).
+// (and expr/expand.hpp) visits only the pairs that give a term (a dot product of two motors: 8
+// pairs of 64).
 template <class Op, class Alg>
 inline constexpr auto nonzero_rows = [] {
   std::array<shape_t, blade_count<Alg>> r{};
