@@ -274,9 +274,11 @@ template <std::size_t Cols, std::size_t Pos, bool Store = true, std::size_t Term
 // a coefficient other than ±1 into a coefficient vector on a's shuffle, as in the column plan.
 // Per slot the terms are summed in the order of the multiplies, not of the term list: the same
 // terms, rounded in another order (tests/test_lanes.cpp bounds the difference).
-template <std::size_t Cols>
+// W is a template parameter so that the planner's per-step arrays have W lanes, not
+// max_kernel_lanes (g++'s evaluator pays for every element it initializes).
+template <std::size_t Cols, std::size_t W>
 [[nodiscard]] constexpr lane_plan_data<Cols> plan_packed(const kernel_term* t, std::size_t nt, std::size_t out_count,
-                                                         std::size_t na, std::size_t nb, std::size_t W) {
+                                                         std::size_t na, std::size_t nb) {
   constexpr std::size_t C = Cols == 0 ? 1 : Cols;
   lane_plan_data<Cols> p{};
   for (std::size_t k = 0; k < nt; ++k)
@@ -295,7 +297,7 @@ template <std::size_t Cols>
   struct shuffle {
     int side = 0;
     std::uint32_t reg = 0;
-    int idx[max_kernel_lanes] = {};
+    int idx[W] = {};
   };
   shuffle pool[2 * C] = {};
   std::size_t pooled = 0;
@@ -324,9 +326,9 @@ template <std::size_t Cols>
       };
       for (;;) {
         // each lane's terms left in the group, in list order
-        std::uint32_t left[max_kernel_lanes][C] = {};
-        std::size_t n_left[max_kernel_lanes] = {};
-        bool live[max_kernel_lanes] = {};  // lanes with terms left in the group
+        std::uint32_t left[W][C];  // read only below n_left
+        std::size_t n_left[W] = {};
+        bool live[W] = {};  // lanes with terms left in the group
         std::size_t want = 0;
         for (std::size_t k = 0; k < nt; ++k)
           if (in_group(k)) {
@@ -336,11 +338,11 @@ template <std::size_t Cols>
           }
         if (want == 0) break;
         // a candidate: from a given index vector of one operand (side), or the first terms
-        int best_term[max_kernel_lanes] = {};
+        int best_term[W] = {};
         std::size_t best_cover = 0, best_cost = 0;
         bool have = false;
         const auto consider = [&](int side, const int* idx, bool firsts) {
-          int term[max_kernel_lanes] = {}, ia[max_kernel_lanes] = {}, ib[max_kernel_lanes] = {};
+          int term[W] = {}, ia[W] = {}, ib[W] = {};
           std::size_t cover = 0;
           for (std::size_t l = 0; l < W; ++l) {
             term[l] = -1;
@@ -356,6 +358,9 @@ template <std::size_t Cols>
             }
             if (term[l] < 0 && !firsts) (side == 0 ? ia : ib)[l] = idx[l];
           }
+          // a candidate covering fewer lanes than the best one loses whatever it costs (and the
+          // cost below is most of the planner's constant-evaluation time)
+          if (cover == 0 || (have && cover < best_cover)) return;
           // new shuffles, and an xor where the signs fit no partial sum of the register yet
           bool flips = false, fits = false;
           for (std::size_t l = 0; l < W; ++l) flips = flips || (term[l] >= 0 && t[term[l]].coef < 0);
@@ -375,7 +380,7 @@ template <std::size_t Cols>
             for (std::size_t l = 0; l < W; ++l) best_term[l] = term[l];
           }
         };
-        int idx[max_kernel_lanes] = {};
+        int idx[W] = {};
         for (int side = 0; side < 2; ++side) {
           for (std::size_t l = 0; l < W; ++l) idx[l] = static_cast<int>(l);
           consider(side, idx, false);
@@ -425,7 +430,7 @@ template <std::size_t Cols>
         c.sign = neg == 0 && unit ? 1 : pos == 0 && unit ? -1 : 0;
         c.coef_vec = !unit;
         // the lanes to flip (none with a coefficient vector), and the part that takes them
-        bool flip[max_kernel_lanes] = {};
+        bool flip[W] = {};
         for (std::size_t l = 0; l < W; ++l) flip[l] = unit && c.term[l] != no_operand && c.coef[l] < 0;
         std::size_t part = p.parts;
         bool opposite = false;
@@ -689,7 +694,7 @@ struct packed_kernel {
   static constexpr std::size_t max_packed_terms = 64;
   static constexpr lane_plan_data<NT> lp = [] {
     if constexpr (NT <= max_packed_terms)
-      return plan_packed<NT>(positioned.data(), NT, NOut, NA, NB, W);
+      return plan_packed<NT, W>(positioned.data(), NT, NOut, NA, NB);
     else
       return lane_plan_data<NT>{false};
   }();
