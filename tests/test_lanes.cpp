@@ -261,39 +261,49 @@ TEST_CASE("transform in float on lanes agrees with the formula in double", "[lan
   }
 }
 
-// The shipped products: where the cost rule picks the packed kernel (the motor product with 16-byte
-// lanes), geometric_antiproduct runs it. On small integers every product and sum is exact in
-// float, so any order of the sums gives the exact value: the product in long double, term by term
-// from Lengyel's table through the scalar kernel.
-TEST_CASE("the motor products that take packed lanes are exact on integers", "[lanes]") {
-  using Plan = detail::binary_plan<rigid3, ops::geometric_antiproduct, shape_of<motor<float>>, shape_of<motor<float>>>;
+// The packed motor products (what the per-item rule picks with 16-byte lanes; binary_product does
+// not run them yet: lanes::packed_products_ship, core/lane_kernel.hpp). On small integers every
+// product and sum is exact in float, so any order of the sums gives the exact value: the product
+// in long double, term by term from Lengyel's table through the scalar kernel.
+template <class Op>
+void check_packed_motor_product_exact() {
+  using Plan = detail::binary_plan<rigid3, Op, shape_of<motor<float>>, shape_of<motor<float>>>;
   using P = detail::memory_positions<motor<float>>;
   using K = detail::lanes::packed_kernel<float, Plan, Plan::term_count, Plan::size, 8, 8, P, P, P>;
   STATIC_REQUIRE(K::lp.ok);
   STATIC_REQUIRE(Plan::term_count == 48);
-  // with 16-byte lanes: taken, and the hand-SSE form's count, 12 multiplies and 14 shuffles
+  // with 16-byte lanes: picked, and the hand-SSE form's count, 12 multiplies and 14 shuffles
   constexpr bool sse = detail::lanes::lane_bytes == 16;
   STATIC_REQUIRE((!sse || K::chosen_per_item));
   STATIC_REQUIRE((!sse || K::lp.columns == 12));
   STATIC_REQUIRE((!sse || K::lp.shuffles == 14));
+  // binary_product keeps the scalar kernel (shadow<float>'s bit-for-bit contract)
+  STATIC_REQUIRE(!detail::lanes::packed_product_runs<K>());
   std::mt19937 g(3);
   std::uniform_int_distribution<int> d(-9, 9);
   for (int trial = 0; trial < 300; ++trial) {
     const motor<float> a(float(d(g)), float(d(g)), float(d(g)), float(d(g)), float(d(g)), float(d(g)), float(d(g)), float(d(g)));
     const motor<float> b(float(d(g)), float(d(g)), float(d(g)), float(d(g)), float(d(g)), float(d(g)), float(d(g)), float(d(g)));
-    const motor<float> c(geometric_antiproduct(a, b));
-    const motor<long double> w(geometric_antiproduct(motor<long double>(a.vx, a.vy, a.vz, a.vw, a.mx, a.my, a.mz, a.mw),
-                                                     motor<long double>(b.vx, b.vy, b.vz, b.vw, b.mx, b.my, b.mz, b.mw)));
-    const motor<float> gp(geometric_product(a, b));
-    const motor<long double> wg(geometric_product(motor<long double>(a.vx, a.vy, a.vz, a.vw, a.mx, a.my, a.mz, a.mw),
-                                                  motor<long double>(b.vx, b.vy, b.vz, b.vw, b.mx, b.my, b.mz, b.mw)));
-    const float got[] = {c.vx, c.vy, c.vz, c.vw, c.mx, c.my, c.mz, c.mw, gp.vx, gp.vy, gp.vz, gp.vw, gp.mx, gp.my, gp.mz, gp.mw};
-    const long double want[] = {w.vx, w.vy, w.vz, w.vw, w.mx, w.my, w.mz, w.mw, wg.vx, wg.vy, wg.vz, wg.vw, wg.mx, wg.my, wg.mz, wg.mw};
-    for (std::size_t k = 0; k < 16; ++k) {
+    float got[8];  // in the members' memory order, vx .. mw
+    detail::lanes::packed_emit<K, P, P, Plan::size, 8, 8>(got, detail::slot_pointers(a), detail::slot_pointers(b));
+    const motor<long double> la(a.vx, a.vy, a.vz, a.vw, a.mx, a.my, a.mz, a.mw),
+        lb(b.vx, b.vy, b.vz, b.vw, b.mx, b.my, b.mz, b.mw);
+    motor<long double> w;
+    if constexpr (std::is_same_v<Op, ops::geometric_antiproduct>)
+      w = motor<long double>(geometric_antiproduct(la, lb));
+    else
+      w = motor<long double>(geometric_product(la, lb));
+    const long double want[] = {w.vx, w.vy, w.vz, w.vw, w.mx, w.my, w.mz, w.mw};
+    for (std::size_t k = 0; k < 8; ++k) {
       INFO("trial " << trial << ", component " << k);
       CHECK((long double)got[k] == want[k]);
     }
   }
+}
+
+TEST_CASE("the packed motor products are exact on integers", "[lanes]") {
+  check_packed_motor_product_exact<ops::geometric_antiproduct>();
+  check_packed_motor_product_exact<ops::geometric_product>();
 }
 
 // The shipped per-item transforms on lanes (rigid3/lane_formulas.hpp) against the scalar formulas

@@ -467,6 +467,22 @@ template <std::size_t Cols, std::size_t W>
   return p;
 }
 
+// Whether binary_product runs a packed kernel its per-item rule picks: not yet. The packed kernel
+// sums each slot's terms in the order of its multiplies, so a float program's products would round
+// otherwise than the scalar kernel's, and rga::shadow<float>'s working values (the scalar kernel on
+// its float parts) would stop being the float program's bit for bit (docs/verification.md;
+// tests/test_shadow.cpp caught it). The packed kernels stay tested and measured (test_lanes,
+// bench/lanes.cpp). PK::chosen_per_item is read only in the branch that needs it: its plan costs
+// g++ 0.47 G instructions of constant evaluation for the motor product.
+inline constexpr bool packed_products_ship = false;
+template <class PK>
+[[nodiscard]] consteval bool packed_product_runs() {
+  if constexpr (packed_products_ship)
+    return PK::chosen_per_item;
+  else
+    return false;
+}
+
 template <class T, std::size_t W>
 struct vector_of {
   typedef T type __attribute__((vector_size(W * sizeof(T))));

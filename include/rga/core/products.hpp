@@ -173,7 +173,7 @@ template <class Op, shape_t Keep, class A, class B, std::size_t... K>
     using PK = lanes::packed_kernel<T, Plan, Plan::term_count, Plan::size, na, nb, memory_positions<A>,
                                     memory_positions<B>, memory_positions<R>>;
     using LK = lanes::lane_kernel<T, Plan, Plan::term_count, Plan::size, na, nb>;
-    if constexpr (PK::chosen_per_item) {
+    if constexpr (lanes::packed_product_runs<PK>()) {
       if (!std::is_constant_evaluated()) {
         if constexpr (memory_positions<R>::direct) {
           R res;
