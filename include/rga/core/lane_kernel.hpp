@@ -577,42 +577,34 @@ template <class K>
   return false;
 #endif
 }
-template <class K, std::size_t C, std::size_t... I>
-RGA_ALWAYS_INLINE typename K::V shuffle_a(const typename K::V* a, const typename K::V& zero, std::index_sequence<I...>) {
-  constexpr lane_column c = K::lp.cols[C];
-  if constexpr (c.a_same) {
-    return a[c.a0];
-  } else if constexpr (c.a_keep) {
-    using M = typename K::M;
-    return (typename K::V)((M)a[c.a0] & M{(c.ai[I] == static_cast<int>(I) ? -1 : 0)...});
-  } else if constexpr (one_source_of_wide_doubles<K>(c.a_one, c.ai)) {
-    typename K::V y = a[c.a0];
-    keep_register(y);  // a second source the compiler cannot see is the first (see lanes.hpp)
-    typename K::V x = __builtin_shufflevector(a[c.a0], y, (c.ai[I] + (I % 2 == 1 ? static_cast<int>(K::W) : 0))...);
-    keep_shuffle(x);
-    return x;
-  } else {
-    typename K::V x = __builtin_shufflevector(a[c.a0], c.a_one ? zero : a[c.a1], c.ai[I]...);
-    keep_shuffle(x);
-    return x;
-  }
+// One operand's side of a column (B: operand b), so that one shuffle routine serves both.
+struct lane_operand {
+  bool same, keep, one;
+  std::uint32_t r0, r1;
+  int idx[max_kernel_lanes];
+};
+[[nodiscard]] constexpr lane_operand operand_of(const lane_column& c, bool b) {
+  lane_operand o{b ? c.b_same : c.a_same, b ? c.b_keep : c.a_keep, b ? c.b_one : c.a_one, b ? c.b0 : c.a0,
+                 b ? c.b1 : c.a1, {}};
+  for (std::size_t l = 0; l < max_kernel_lanes; ++l) o.idx[l] = b ? c.bi[l] : c.ai[l];
+  return o;
 }
-template <class K, std::size_t C, std::size_t... I>
-RGA_ALWAYS_INLINE typename K::V shuffle_b(const typename K::V* b, const typename K::V& zero, std::index_sequence<I...>) {
-  constexpr lane_column c = K::lp.cols[C];
-  if constexpr (c.b_same) {
-    return b[c.b0];
-  } else if constexpr (c.b_keep) {
+template <class K, std::size_t C, bool B, std::size_t... I>
+RGA_ALWAYS_INLINE typename K::V shuffle_operand(const typename K::V* r, const typename K::V& zero, std::index_sequence<I...>) {
+  constexpr lane_operand o = operand_of(K::lp.cols[C], B);
+  if constexpr (o.same) {
+    return r[o.r0];
+  } else if constexpr (o.keep) {
     using M = typename K::M;
-    return (typename K::V)((M)b[c.b0] & M{(c.bi[I] == static_cast<int>(I) ? -1 : 0)...});
-  } else if constexpr (one_source_of_wide_doubles<K>(c.b_one, c.bi)) {
-    typename K::V y = b[c.b0];
+    return (typename K::V)((M)r[o.r0] & M{(o.idx[I] == static_cast<int>(I) ? -1 : 0)...});
+  } else if constexpr (one_source_of_wide_doubles<K>(o.one, o.idx)) {
+    typename K::V y = r[o.r0];
     keep_register(y);  // a second source the compiler cannot see is the first (see lanes.hpp)
-    typename K::V x = __builtin_shufflevector(b[c.b0], y, (c.bi[I] + (I % 2 == 1 ? static_cast<int>(K::W) : 0))...);
+    typename K::V x = __builtin_shufflevector(r[o.r0], y, (o.idx[I] + (I % 2 == 1 ? static_cast<int>(K::W) : 0))...);
     keep_shuffle(x);
     return x;
   } else {
-    typename K::V x = __builtin_shufflevector(b[c.b0], c.b_one ? zero : b[c.b1], c.bi[I]...);
+    typename K::V x = __builtin_shufflevector(r[o.r0], o.one ? zero : r[o.r1], o.idx[I]...);
     keep_shuffle(x);
     return x;
   }
@@ -626,10 +618,10 @@ RGA_ALWAYS_INLINE void lane_column_emit(typename K::V* acc, const typename K::V*
   using T = std::remove_cvref_t<decltype(zero[0])>;
   constexpr lane_column c = K::lp.cols[C];
   using M = typename K::M;
-  V x = shuffle_a<K, C>(a, zero, lanes);
+  V x = shuffle_operand<K, C, false>(a, zero, lanes);
   if constexpr (c.coef_vec) x = x * V{T(c.coef[I])...};
   V prod = x;
-  if constexpr (K::lp.binary) prod = x * shuffle_b<K, C>(b, zero, lanes);
+  if constexpr (K::lp.binary) prod = x * shuffle_operand<K, C, true>(b, zero, lanes);
   if constexpr (c.masked) prod = (V)((M)prod & M{(c.coef[I] == 0 ? 0 : -1)...});
   if constexpr (c.flip_any) {
     using S = std::remove_cvref_t<decltype(M{}[0])>;
