@@ -184,10 +184,64 @@ void register_kind(const char* kind, buffer data::*in, buffer data::*out) {
   });
 }
 
+// A per-item kernel f(q, x) of rga's internals (the forms transform may take), small and large.
+template <class U, class F>
+void register_form(const char* kind, const char* variant, buffer data::*in, buffer data::*out) {
+  const std::string g = std::string("lanes_") + kind + "/" + variant;
+  const std::string t = "/float/" + std::to_string(n_items);
+  static buffer data::*s_in = in;
+  static buffer data::*s_out = out;
+  reg(g + t, [](benchmark::State& st) {
+    auto& d = the_data();
+    const rga::motor<float> q = d.q;
+    timed(st, [&] { each(items<U>(d.*s_in), items<U>(d.*s_out), n_items, [q](const U& x) { return F{}(q, x); }); });
+  });
+  reg(g + "_large" + t, [](benchmark::State& st) {
+    auto& d = the_data();
+    timed(st, [&] { sink = large(&d.q, items<U>(d.*s_in), items<U>(d.*s_out), n_items, F{}); });
+  });
+}
+struct point_formula_lanes {
+  rga::point<float> operator()(const rga::motor<float>& q, const rga::point<float>& p) const {
+    return rga::detail::motion::point_motor_lanes(q, p);
+  }
+};
+struct point_two_stage {
+  rga::point<float> operator()(const rga::motor<float>& q, const rga::point<float>& p) const {
+    return rga::detail::motion::point_two_stage_lanes(q, p);
+  }
+};
+struct plane_formula_lanes {
+  rga::plane<float> operator()(const rga::motor<float>& q, const rga::plane<float>& p) const {
+    return rga::detail::motion::plane_motor_lanes(q, p);
+  }
+};
+struct plane_two_stage {
+  rga::plane<float> operator()(const rga::motor<float>& q, const rga::plane<float>& p) const {
+    return rga::detail::motion::plane_two_stage_lanes(q, p);
+  }
+};
+struct line_formula_lanes {
+  rga::line<float> operator()(const rga::motor<float>& q, const rga::line<float>& p) const {
+    return rga::detail::motion::line_motor_lanes(q, p);
+  }
+};
+struct line_two_stage {
+  rga::line<float> operator()(const rga::motor<float>& q, const rga::line<float>& p) const {
+    return rga::detail::motion::line_two_stage_lanes(q, p);
+  }
+};
+
 const bool registered = [] {
   register_kind<rga::point<float>, hand::point<float>>("point", &data::pin, &data::pout);
   register_kind<rga::line<float>, hand::line<float>>("line", &data::lin, &data::lout);
   register_kind<rga::plane<float>, hand::plane<float>>("plane", &data::gin, &data::gout);
+  register_form<rga::point<float>, point_formula_lanes>("point", "lane_formula", &data::pin, &data::pout);
+  register_form<rga::point<float>, point_two_stage>("point", "two_stage", &data::pin, &data::pout);
+  register_form<rga::plane<float>, plane_formula_lanes>("plane", "lane_formula", &data::gin, &data::gout);
+  register_form<rga::plane<float>, plane_two_stage>("plane", "two_stage", &data::gin, &data::gout);
+  register_form<rga::line<float>, line_formula_lanes>("line", "lane_formula", &data::lin, &data::lout);
+  register_form<rga::line<float>, line_two_stage>("line", "two_stage", &data::lin, &data::lout);
   const std::string t = "/float/" + std::to_string(n_items);
   using HP = hand::point<float>;
   reg("lanes_point/sse" + t, [](benchmark::State& st) {
@@ -321,6 +375,12 @@ void lanes_self_check() {
     expect_close<4>("formula (plane)", &gf.x, gwant);
     expect_close<4>("rga::transform (plane)", &gt.x, gwant);
     expect_close<4>("rga::sandwich (plane)", &gs.x, gwant);
+    const rga::plane<float> g2 = rga::detail::motion::plane_two_stage_lanes(d.q, g);
+    expect_close<4>("two-stage (plane)", &g2.x, gwant);
+    const rga::line<float> l2 = rga::detail::motion::line_two_stage_lanes(d.q, l);
+    expect_close<6>("two-stage (line)", &l2.vx, lwant);
+    const rga::point<float> p2 = rga::detail::motion::point_two_stage_lanes(d.q, p);
+    expect_close<4>("two-stage (point)", &p2.x, want);
     const rga::motor<float> a = items<rga::motor<float>>(d.ma)[i], b = items<rga::motor<float>>(d.mb)[i];
     const rga::motor<double> cd(rga::geometric_antiproduct(rga::motor<double>(a.vx, a.vy, a.vz, a.vw, a.mx, a.my, a.mz, a.mw),
                                                            rga::motor<double>(b.vx, b.vy, b.vz, b.vw, b.mx, b.my, b.mz, b.mw)));

@@ -332,14 +332,66 @@ void check_lane_formulas() {
     expect_same(pa, pb, 4, "point on lanes");
     expect_same(la, lb, 6, "line on lanes");
     expect_same(ha, hb, 4, "plane on lanes");
-    // and transform() runs them where the rule takes them (the formulas elsewhere)
+    // the two-stage forms (rigid3/two_stage.hpp) on lanes against their rendering on scalars
+    // (and the scalar rendering transform() runs for every other scalar: the same bits as quad's)
+    point<T> p2s = point_two_stage(q, p), p2l = p2s;
+    line<T> l2s = line_two_stage(q, l), l2l = l2s;
+    plane<T> h2s = plane_two_stage(q, h), h2l = h2s;
+    const line<T> l2r = line_two_stage_scalar(q, l);
+    const plane<T> h2r = plane_two_stage_scalar(q, h);
+    CHECK(std::memcmp(&l2r, &l2s, sizeof l2r) == 0);
+    CHECK(std::memcmp(&h2r, &h2s, sizeof h2r) == 0);
+    if constexpr (std::is_same_v<T, float>) {
+      p2l = point_two_stage_lanes(q, p);
+      l2l = line_two_stage_lanes(q, l);
+      h2l = plane_two_stage_lanes(q, h);
+      const T qa[] = {p2l.x, p2l.y, p2l.z, p2l.w}, qb[] = {p2s.x, p2s.y, p2s.z, p2s.w};
+      const T ma[] = {l2l.vx, l2l.vy, l2l.vz, l2l.mx, l2l.my, l2l.mz}, mb[] = {l2s.vx, l2s.vy, l2s.vz, l2s.mx, l2s.my, l2s.mz};
+      const T ga[] = {h2l.x, h2l.y, h2l.z, h2l.w}, gb[] = {h2s.x, h2s.y, h2s.z, h2s.w};
+      expect_same(qa, qb, 4, "point in two stages on lanes");
+      expect_same(ma, mb, 6, "line in two stages on lanes");
+      expect_same(ga, gb, 4, "plane in two stages on lanes");
+    }
+    // and transform() runs the form its rule picks, on lanes where it takes them
     const point<T> pt = transform(q, p);
     const line<T> lt = transform(q, l);
     const plane<T> ht = transform(q, h);
-    CHECK(std::memcmp(&pt, lanes_taken<T, T, point_lane_cost>() ? &pl : &ps, sizeof pt) == 0);
-    CHECK(std::memcmp(&lt, lanes_taken<T, T, line_lane_cost>() ? &ll : &ls, sizeof lt) == 0);
-    CHECK(std::memcmp(&ht, lanes_taken<T, T, plane_lane_cost>() ? &hl : &hs, sizeof ht) == 0);
+    const auto pick = [](transform_form f, const auto& formula, const auto& one, const auto& two) {
+      return f == transform_form::two_stages ? &two : f == transform_form::one_stage ? &one : &formula;
+    };
+    // (lines and planes: two stages for every scalar, on lanes where the rule takes them)
+    CHECK(std::memcmp(&pt, pick(form_of<T, point_lane_cost>(), ps, pl, p2l), sizeof pt) == 0);
+    CHECK(std::memcmp(&lt, form_of<T, line_lane_cost>() == transform_form::two_stages ? &l2l : &l2r, sizeof lt) == 0);
+    CHECK(std::memcmp(&ht, form_of<T, plane_lane_cost>() == transform_form::two_stages ? &h2l : &h2r, sizeof ht) == 0);
   }
+}
+
+// The two-stage maps against the sandwich (Q ⟇ x ⟇ Q̰ from the algebra's tables, not the formulas)
+// in double, on the scalar rendering (float on lanes: the test "transform in float on lanes agrees
+// with the formula in double" above).
+template <class T>
+void check_two_stage_maps() {
+  using namespace detail::motion;
+  std::mt19937 g(5);
+  std::uniform_real_distribution<double> d(-10, 10);
+  for (int trial = 0; trial < 200; ++trial) {
+    const motor<double> qd = unit_motor(g);
+    const motor<T> q(T(qd.vx), T(qd.vy), T(qd.vz), T(qd.vw), T(qd.mx), T(qd.my), T(qd.mz), T(qd.mw));
+    const point<T> p(T(d(g)), T(d(g)), T(d(g)), trial % 4 == 0 ? T(0) : T(d(g)));
+    const line<T> l(T(d(g)), T(d(g)), T(d(g)), T(d(g)), T(d(g)), T(d(g)));
+    const plane<T> h(T(d(g)), T(d(g)), T(d(g)), T(d(g)));
+    const T tol = T(64) * std::numeric_limits<T>::epsilon();
+    CHECK(rel_error<T>(point_two_stage(q, p), point<T>(sandwich(q, p))) < tol);
+    CHECK(rel_error<T>(line_two_stage(q, l), line<T>(sandwich(q, l))) < tol);
+    CHECK(rel_error<T>(plane_two_stage(q, h), plane<T>(sandwich(q, h))) < tol);
+    CHECK(rel_error<T>(transform(q, l), line<T>(sandwich(q, l))) < tol);
+    CHECK(rel_error<T>(transform(q, h), plane<T>(sandwich(q, h))) < tol);
+    if (p.w != T(0)) CHECK(point_two_stage(q, p).w == p.w);
+  }
+}
+
+TEST_CASE("the two-stage maps equal the sandwich", "[lanes]") {
+  check_two_stage_maps<double>();
 }
 
 TEST_CASE("the per-item transforms on lanes equal the scalar formulas", "[lanes]") {
@@ -348,9 +400,24 @@ TEST_CASE("the per-item transforms on lanes equal the scalar formulas", "[lanes]
   // three; with wider lanes (where the compiler vectorizes the formula across items) at most half,
   // which none of them is
   constexpr bool sse = detail::lanes::lane_bytes == 16;
-  STATIC_REQUIRE(lanes_taken<float, float, point_lane_cost>() == sse);
-  STATIC_REQUIRE(lanes_taken<float, float, line_lane_cost>() == sse);
-  STATIC_REQUIRE(lanes_taken<float, float, plane_lane_cost>() == sse);
+  // float, on every target with lanes: points in one stage, lines and planes in two
+  STATIC_REQUIRE(form_of<float, point_lane_cost>() == transform_form::one_stage);
+  STATIC_REQUIRE(form_of<float, line_lane_cost>() == transform_form::two_stages);
+  STATIC_REQUIRE(form_of<float, plane_lane_cost>() == transform_form::two_stages);
+  STATIC_REQUIRE(lanes_taken<float, float, point_lane_cost>());
+  STATIC_REQUIRE(lanes_taken<float, float, line_lane_cost>());
+  STATIC_REQUIRE(lanes_taken<float, float, plane_lane_cost>());
+  // the rule's thresholds: two stages at most 1.5 times one stage per call, the item stage at
+  // most half of it; one stage below the formula
+  STATIC_REQUIRE(transform_cost{10, 10, 100, 15, 15, 5, 5}.two_stages_pay());
+  STATIC_REQUIRE(!transform_cost{10, 10, 100, 15, 16, 5, 5}.two_stages_pay());
+  STATIC_REQUIRE(!transform_cost{10, 10, 100, 15, 15, 5, 6}.two_stages_pay());
+  STATIC_REQUIRE(transform_cost{10, 10, 31, 0, 0, 0, 0}.one_stage_pays());
+  STATIC_REQUIRE(!transform_cost{10, 10, 30, 0, 0, 0, 0}.one_stage_pays());
+  // double keeps the products' rule (and lines and planes their two stages on scalars)
+  STATIC_REQUIRE(form_of<double, point_lane_cost>() == (lane_formula_scalar<double> && detail::lanes::per_item_lanes_pay(8, 17, 43)
+                                                            ? transform_form::one_stage
+                                                            : transform_form::formula));
   // 8 shuffles and 17 other operations weigh 33: under 34 at 16 bytes, at most half of 66 wider
   STATIC_REQUIRE(detail::lanes::per_item_lanes_pay(8, 17, sse ? 34 : 66));
   STATIC_REQUIRE(!detail::lanes::per_item_lanes_pay(8, 17, sse ? 33 : 65));

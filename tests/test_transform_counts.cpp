@@ -79,13 +79,15 @@ TEST_CASE("transform by a motor: exact operation counts", "[motion][counts]") {
   CHECK(point == op_counts{25, 18, 0, 0});
   CHECK(point.multiplies <= 25);
   CHECK(point.adds <= 18);
-  // Line: the talk says 54 multiply-adds.
+  // Line, in two stages (rigid3/two_stage.hpp): R and T from the motor (24, 39), then R lv,
+  // R lm + T lv (27, 21); the talk says 54 multiply-adds for its one-stage formula.
   const op_counts line = counts_of(q, l);
-  CHECK(line == op_counts{51, 39, 0, 0});
+  CHECK(line == op_counts{51, 60, 0, 0});
   CHECK(line.multiplies <= 54);
-  // Plane: the talk says 35; the triple product reuses a = v×g.
+  // Plane, in two stages: R and u from the motor (21, 27), then 12 multiplies and 12 adds (3 of
+  // them of +0, so that the scalar rendering is the lanes' bit for bit); the talk says 35.
   const op_counts plane = counts_of(q, g);
-  CHECK(plane == op_counts{29, 21, 0, 0});
+  CHECK(plane == op_counts{33, 39, 0, 0});
   CHECK(plane.multiplies <= 35);
   // Motor: its bivector part as a line; flector: point part and plane part.
   CHECK(counts_of(q, r) == op_counts{51, 39, 0, 0});

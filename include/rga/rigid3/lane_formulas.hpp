@@ -8,14 +8,9 @@
 // shuffles of v and m, the broadcasts of vw and mw) the compiler may hoist out of a caller's loop,
 // and where it cannot, a call still costs fewer operations than the scalar formula.
 //
-// Operation counts per call with nothing hoisted, as g++ 12 emits them for SSE2 (shuffles, inserts
-// and extracts; ands; arithmetic), against the scalar formulas' multiplies and adds:
-//   point: 8 shuffles, 2 ands, 15 arithmetic (33 with shuffles counted twice), formula 43;
-//   plane: 13 shuffles, 2 ands, 20 arithmetic (48), formula 50;
-//   line: 22 shuffles, 2 ands, 30 arithmetic (76), formula 90.
-// transform() takes a lane form where the products' per-item rule (lanes::per_item_lanes_pay)
-// says lanes pay: with 16-byte lanes (SSE2) all three, for float; with wider lanes none (the
-// compiler vectorizes the formulas across a loop's items, and the plane lost 2.2x there).
+// transform() runs the point formula here for float (the cost rule at the end of this file);
+// the plane and line formulas here are measured (bench/lanes.cpp) and tested, and transform() runs
+// those kinds in two stages (rigid3/two_stage.hpp), whose lane rendering the same rule takes.
 #pragma once
 
 #include <cstring>
@@ -41,6 +36,21 @@ struct lane4 {
   typedef std::conditional_t<sizeof(T) == 4, int, long long> mask_scalar;
   typedef mask_scalar mask __attribute__((vector_size(4 * sizeof(T))));
 };
+
+// The bytes of x from byte Offset on as one register V, and back: every load and store of the
+// kernels below (a memcpy, which compilers turn into one unaligned vector load or store).
+template <class V, std::size_t Offset = 0, class X>
+[[nodiscard]] RGA_ALWAYS_INLINE V load_lanes(const X& x) {
+  static_assert(Offset + sizeof(V) <= sizeof(X) && std::is_standard_layout_v<X>);
+  V v;
+  std::memcpy(&v, reinterpret_cast<const char*>(&x) + Offset, sizeof v);
+  return v;
+}
+template <std::size_t Offset = 0, class X, class V>
+RGA_ALWAYS_INLINE void store_lanes(X& x, const V& v) {
+  static_assert(Offset + sizeof(V) <= sizeof(X) && std::is_standard_layout_v<X>);
+  std::memcpy(reinterpret_cast<char*>(static_cast<void*>(&x)) + Offset, &v, sizeof v);
+}
 
 // The lanes permuted; every shuffle here has one source and keeps lane 3 or broadcasts.
 template <int I0, int I1, int I2, int I3, class V>
@@ -76,9 +86,8 @@ template <class T>
   using V = typename lane4<T>::type;
   using M = typename lane4<T>::mask;
   static_assert(sizeof(motor<T>) == 8 * sizeof(T) && std::is_standard_layout_v<motor<T>>);
-  V v, m;
-  std::memcpy(&v, &q, sizeof v);  // vx vy vz vw: the members' order (rigid3/types.hpp)
-  std::memcpy(&m, reinterpret_cast<const char*>(&q) + sizeof v, sizeof m);  // mx my mz mw
+  const V v = load_lanes<V>(q);                 // vx vy vz vw: the members' order (rigid3/types.hpp)
+  const V m = load_lanes<V, sizeof(V)>(q);      // mx my mz mw
   const M xyz{-1, -1, -1, 0};
   motor_lanes<T> r;
   r.vw = broadcast_lane<3>(v);
@@ -97,14 +106,12 @@ template <class T>
   using V = typename lane4<T>::type;
   static_assert(sizeof(point<T>) == 4 * sizeof(T) && std::is_standard_layout_v<point<T>>);
   const motor_lanes<T> k = load_motor(q);
-  V x;
-  std::memcpy(&x, &p, sizeof x);
+  const V x = load_lanes<V>(p);
   const V w = broadcast_lane<3>(x);
   const V a = cross_lanes(k.v, k.vyzx, x) + w * k.m;
   const V e = (k.vw * a + cross_lanes(k.v, k.vyzx, a)) - (k.mw * w) * k.v;
-  const V r = x + T(2) * e;
   point<T> out;
-  std::memcpy(static_cast<void*>(&out), &r, sizeof r);
+  store_lanes(out, V(x + T(2) * e));
   return out;
 }
 
@@ -115,8 +122,7 @@ template <class T>
   using V = typename lane4<T>::type;
   static_assert(sizeof(plane<T>) == 4 * sizeof(T) && std::is_standard_layout_v<plane<T>>);
   const motor_lanes<T> k = load_motor(q);
-  V g;
-  std::memcpy(&g, &h, sizeof g);
+  const V g = load_lanes<V>(h);
   const V a = cross_lanes(k.v, k.vyzx, g);
   const V e = k.vw * a + cross_lanes(k.v, k.vyzx, a);
   // both dot products at once: lanes 0..2 of s are m ⊙ (a + vw g), of t are g ⊙ v
@@ -129,7 +135,7 @@ template <class T>
   V r = g + T(2) * e;
   r[3] = gw;
   plane<T> out;
-  std::memcpy(static_cast<void*>(&out), &r, sizeof r);
+  store_lanes(out, r);
   return out;
 }
 
@@ -141,14 +147,11 @@ template <class T>
   static_assert(sizeof(line<T>) == 6 * sizeof(T) && std::is_standard_layout_v<line<T>>);
   const motor_lanes<T> k = load_motor(q);
   // two loads that do not overlap (an overlapping one cannot take its bytes from the stores that
-  // wrote a copy of the line just before: a store-forwarding stall per call)
   // wrote a copy of the line just before: a store-forwarding stall per call); lane 3 of lm is a
   // copy of mz, which no other lane reads
   typedef T pair __attribute__((vector_size(2 * sizeof(T))));
-  V lv;
-  pair tail;
-  std::memcpy(&lv, &l, sizeof lv);                                               // vx vy vz mx
-  std::memcpy(&tail, reinterpret_cast<const char*>(&l) + sizeof lv, sizeof tail);  // my mz
+  const V lv = load_lanes<V>(l);                    // vx vy vz mx
+  const pair tail = load_lanes<pair, sizeof(V)>(l);  // my mz
   const V lm = __builtin_shufflevector(lv, __builtin_shufflevector(tail, tail, 0, 1, 0, 1), 3, 4, 5, 5);
   const V a = cross_lanes(k.v, k.vyzx, lv);
   const V d = cross_lanes(k.v, k.vyzx, lm) + cross_lanes(k.m, k.myzx, lv);
@@ -158,9 +161,8 @@ template <class T>
   // [vx vy vz mx] and [my mz] of the result
   const V head = __builtin_shufflevector(rv, rm, 0, 1, 2, 4);
   line<T> out;
-  std::memcpy(static_cast<void*>(&out), &head, sizeof head);
-  const T rest[2] = {rm[1], rm[2]};
-  std::memcpy(reinterpret_cast<char*>(static_cast<void*>(&out)) + sizeof head, rest, sizeof rest);
+  store_lanes(out, head);
+  store_lanes<sizeof(V)>(out, pair{rm[1], rm[2]});
   return out;
 }
 #else
@@ -168,17 +170,55 @@ template <class T>
 inline constexpr bool lane_formula_scalar = false;
 #endif
 
-// The cost rule (header comment): the per-item rule of the products (lanes::per_item_lanes_pay)
-// on the vector operations against the formula's multiplies and adds; loads and stores not counted
-// (fewer on lanes).
-struct lane_formula_cost {
-  std::size_t shuffles, other, formula;
-  [[nodiscard]] constexpr bool taken() const { return lanes::per_item_lanes_pay(shuffles, other, formula); }
+// The choice of form per kind (the header comment and rigid3/two_stage.hpp): the operations per
+// call with nothing hoisted as g++ 12 emits them for SSE2 (a non-inlined call; shuffles, inserts
+// and extracts; other vector operations), shuffles counted twice (half as many shuffle ports), and
+// for the two-stage form also those of its per-item stage.
+//   one stage: point 8 + 17 (33), plane 12 + 21 (45), line 23 + 32 (78); formula 43, 50, 90;
+//   two stages: point 18 + 25 (61), plane 20 + 25 (65), line 37 + 40 (114);
+//   their per-item stage: point 4 + 7 (15), plane 3 + 7 (13), line 10 + 16 (36).
+// Rule, for float (four lanes in 16-byte registers on every x86-64 target):
+//   - two stages on lanes where a call costs at most 1.5 times the one-stage form and the per-item
+//     stage at most half of it: planes and lines (bench/lanes.cpp, docs/benchmarks.md: per item
+//     2-5 times faster than the one-stage form once the map is hoisted, per call 1.0-1.3 times its
+//     cost); not points (per call 1.4-1.7 times the one-stage form, over the hand-SSE baseline);
+//   - else one stage where a call costs fewer weighted operations than the formula's multiplies
+//     and adds, with any lane width: points. (The products' rule asks for at most half with lanes
+//     wider than 16 bytes, where the compiler vectorizes a loop of formulas across items; for the
+//     point the one-stage form costs 0.9-1.15 times the formula in that loop, 0.3-0.6 times it per
+//     call with nothing hoisted, under the hand-SSE baseline in both.)
+//   - else the scalar rendering: the formula (points), the two-stage form (lines, planes).
+// double's four lanes (32 bytes, where the target has them) keep the products' per-item rule
+// (lanes::per_item_lanes_pay) for the point; every other scalar the scalar renderings.
+enum class transform_form { formula, one_stage, two_stages };
+struct transform_cost {
+  std::size_t shuffles, other, formula;           // one stage per call; the formula's operations
+  std::size_t two_shuffles, two_other;            // two stages per call
+  std::size_t item_shuffles, item_other;          // their per-item stage
+  [[nodiscard]] constexpr std::size_t one() const { return 2 * shuffles + other; }
+  [[nodiscard]] constexpr std::size_t two() const { return 2 * two_shuffles + two_other; }
+  [[nodiscard]] constexpr std::size_t item() const { return 2 * item_shuffles + item_other; }
+  [[nodiscard]] constexpr bool two_stages_pay() const { return 2 * two() <= 3 * one() && 2 * item() <= one(); }
+  [[nodiscard]] constexpr bool one_stage_pays() const { return one() < formula; }
 };
-inline constexpr lane_formula_cost point_lane_cost{8, 17, 43}, plane_lane_cost{13, 22, 50}, line_lane_cost{22, 32, 90};
-template <class A, class B, const lane_formula_cost& Cost>
+inline constexpr transform_cost point_lane_cost{8, 17, 43, 18, 25, 4, 7}, plane_lane_cost{12, 21, 50, 20, 25, 3, 7},
+    line_lane_cost{23, 32, 90, 37, 40, 10, 16};
+// The form float takes, and double where it has four lanes; every other scalar the formulas.
+template <class T, const transform_cost& Cost>
+[[nodiscard]] consteval transform_form form_of() {
+  if constexpr (std::is_same_v<T, float> && lane_formula_scalar<float>)
+    return Cost.two_stages_pay() ? transform_form::two_stages
+                                 : Cost.one_stage_pays() ? transform_form::one_stage : transform_form::formula;
+  else if constexpr (lane_formula_scalar<T>)
+    return lanes::per_item_lanes_pay(Cost.shuffles, Cost.other, Cost.formula) ? transform_form::one_stage
+                                                                              : transform_form::formula;
+  else
+    return transform_form::formula;
+}
+// Whether transform(motor<A>, x<B>) runs the lanes (one or two stages) at run time: one scalar.
+template <class A, class B, const transform_cost& Cost>
 [[nodiscard]] consteval bool lanes_taken() {
-  return std::is_same_v<A, B> && lane_formula_scalar<A> && Cost.taken();
+  return std::is_same_v<A, B> && lane_formula_scalar<A> && form_of<A, Cost>() != transform_form::formula;
 }
 
 }  // namespace detail::motion

@@ -56,12 +56,15 @@
 // in: v×(−p) = p×v, 2e − p instead of p + 2e, and so on. Same counts, and no negations except
 // the one mw of a motor operand.
 //
-// Lanes: for float (and double with 32-byte lanes) a motor on a point, line or plane runs these
-// formulas on vector lanes (rigid3/lane_formulas.hpp: the same operations lane by lane, on the
-// registers as the values lie in memory) where its cost rule takes them; constant evaluation and
-// every other scalar run the formulas below. The sandwich's lane form (rigid3/lane_transform.hpp)
-// is not used here: per call it costs up to twice the formula where the caller's loop cannot
-// hoist its cells (docs/benchmarks.md).
+// Lines and planes under a motor run in two stages (rigid3/two_stage.hpp: the motion's map from
+// the motor, then a linear stage per item that a caller's loop runs alone once the compiler has
+// hoisted the first out of it), for every scalar; the formulas above stay those of flectors and of
+// motors on motors (line_motor for the bivector part). Lanes: for float the two-stage forms run on
+// vector lanes, and a motor on a point runs the point formula on lanes (rigid3/lane_formulas.hpp:
+// the same operations lane by lane), where the cost rule of rigid3/lane_formulas.hpp takes them;
+// constant evaluation and every other scalar run the scalar renderings, which are the lanes' bit
+// for bit where the compiler does not contract. The sandwich's lane form (rigid3/lane_transform.hpp)
+// is not used here.
 //
 // Under a flector the sandwich is (−1)^(grade + 1) times the exomorphism E of its point map
 // (rigid3/matrix.hpp): points come back as their images, planes as the joins of the images of their
@@ -79,6 +82,7 @@
 #include "unit.hpp"
 #include "algebra.hpp"
 #include "lane_formulas.hpp"
+#include "two_stage.hpp"
 
 RGA_BEGIN_NAMESPACE
 
@@ -179,6 +183,11 @@ template <bool Flip, class T>
   return plane<T>(T(g.x + two * e.x), T(g.y + two * e.y), T(g.z + two * e.z), Flip ? T(h - gw) : T(gw + h));
 }
 
+template <class T, class A>
+[[nodiscard]] RGA_ALWAYS_INLINE constexpr motor<T> as_motor(const motor<A>& q) {
+  return motor<T>(T(q.vx), T(q.vy), T(q.vz), T(q.vw), T(q.mx), T(q.my), T(q.mz), T(q.mw));
+}
+
 template <class X, class U>
 using transform_scalar = common_scalar_t<scalar_of<X>, scalar_of<U>>;
 
@@ -192,29 +201,33 @@ using transform_scalar = common_scalar_t<scalar_of<X>, scalar_of<U>>;
 template <class A, class B>
 [[nodiscard]] RGA_ALWAYS_INLINE constexpr point<common_scalar_t<A, B>> transform(const motor<A>& q, const point<B>& p) {
   using T = common_scalar_t<A, B>;
+  using namespace detail::motion;
   detail::expects_unit_operator(q);
-  if constexpr (detail::motion::lanes_taken<A, B, detail::motion::point_lane_cost>())
-    if (!std::is_constant_evaluated()) return detail::motion::point_motor_lanes(q, p);
-  return detail::motion::point_motor(detail::motion::parts<T>(q), {T(p.x), T(p.y), T(p.z)}, T(p.w));
+  if constexpr (lanes_taken<A, B, point_lane_cost>())
+    if (!std::is_constant_evaluated()) return point_motor_lanes(q, p);
+  return point_motor(parts<T>(q), {T(p.x), T(p.y), T(p.z)}, T(p.w));
 }
-// Q ⟇ l ⟇ Q̰ (precondition: transform_needs_unit_operator): 51 multiplies, 39 adds.
+// Q ⟇ l ⟇ Q̰ (precondition: transform_needs_unit_operator): in two stages, 51 multiplies and 60
+// adds, of which 27 and 21 per line once the first stage is hoisted out of a loop.
 template <class A, class B>
 [[nodiscard]] RGA_ALWAYS_INLINE constexpr line<common_scalar_t<A, B>> transform(const motor<A>& q, const line<B>& l) {
   using T = common_scalar_t<A, B>;
+  using namespace detail::motion;
   detail::expects_unit_operator(q);
-  if constexpr (detail::motion::lanes_taken<A, B, detail::motion::line_lane_cost>())
-    if (!std::is_constant_evaluated()) return detail::motion::line_motor_lanes(q, l);
-  return detail::motion::line_motor<false>(detail::motion::parts<T>(q), {T(l.vx), T(l.vy), T(l.vz)},
-                                           {T(l.mx), T(l.my), T(l.mz)});
+  if constexpr (form_of<T, line_lane_cost>() == transform_form::two_stages && lanes_taken<A, B, line_lane_cost>())
+    if (!std::is_constant_evaluated()) return line_two_stage_lanes(q, l);
+  return line_two_stage_scalar(as_motor<T>(q), line<T>(T(l.vx), T(l.vy), T(l.vz), T(l.mx), T(l.my), T(l.mz)));
 }
-// Q ⟇ g ⟇ Q̰ (precondition: transform_needs_unit_operator): 29 multiplies, 21 adds.
+// Q ⟇ g ⟇ Q̰ (precondition: transform_needs_unit_operator): in two stages, 33 multiplies and 39
+// adds, of which 12 and 12 per plane once the first stage is hoisted out of a loop.
 template <class A, class B>
 [[nodiscard]] RGA_ALWAYS_INLINE constexpr plane<common_scalar_t<A, B>> transform(const motor<A>& q, const plane<B>& g) {
   using T = common_scalar_t<A, B>;
+  using namespace detail::motion;
   detail::expects_unit_operator(q);
-  if constexpr (detail::motion::lanes_taken<A, B, detail::motion::plane_lane_cost>())
-    if (!std::is_constant_evaluated()) return detail::motion::plane_motor_lanes(q, g);
-  return detail::motion::plane_motor<false>(detail::motion::parts<T>(q), {T(g.x), T(g.y), T(g.z)}, T(g.w));
+  if constexpr (form_of<T, plane_lane_cost>() == transform_form::two_stages && lanes_taken<A, B, plane_lane_cost>())
+    if (!std::is_constant_evaluated()) return plane_two_stage_lanes(q, g);
+  return plane_two_stage_scalar(as_motor<T>(q), plane<T>(T(g.x), T(g.y), T(g.z), T(g.w)));
 }
 // Q ⟇ R ⟇ Q̰: the motion R seen in the frame moved by Q (transform_needs_unit_operator; 51 multiplies, 39 adds).
 template <class A, class B>
