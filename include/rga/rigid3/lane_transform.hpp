@@ -1,5 +1,6 @@
 // The lane form of the per-item transforms (issue 17): measured, tested (tests/test_lanes.cpp,
-// bench/lanes.cpp) and not what rga::transform runs (that is the formulas on lanes, rigid3/lane_formulas.hpp).
+// bench/lanes.cpp) and not what rga::transform runs (rigid3/lane_formulas.hpp: the point formula on
+// lanes; rigid3/two_stage.hpp: lines and planes in two stages).
 #pragma once
 
 #include <tuple>
