@@ -436,6 +436,19 @@ TEST_CASE("constant evaluation takes the scalar kernels", "[lanes]") {
   CHECK(std::abs(at_run_time.x - moved.x) < 1e-5f);
   CHECK(std::abs(at_run_time.y - moved.y) < 1e-5f);
   CHECK(std::abs(at_run_time.z - moved.z) < 1e-5f);
+  // lines and planes: the two-stage form's scalar rendering in constant evaluation, its lanes at
+  // run time (where the rule takes them), the same bits where the compiler does not contract
+  constexpr line<float> l(0.3f, -0.4f, 0.5f, 1.5f, 2.5f, 0.9f);
+  constexpr plane<float> g(0.48f, -0.6f, 0.64f, -2.0f);
+  constexpr line<float> l_moved = transform(q, l);
+  constexpr plane<float> g_moved = transform(q, g);
+  const line<float> l_run = transform(q, l);
+  const plane<float> g_run = transform(q, g);
+  const float la[] = {l_run.vx, l_run.vy, l_run.vz, l_run.mx, l_run.my, l_run.mz},
+              lb[] = {l_moved.vx, l_moved.vy, l_moved.vz, l_moved.mx, l_moved.my, l_moved.mz};
+  const float ga[] = {g_run.x, g_run.y, g_run.z, g_run.w}, gb[] = {g_moved.x, g_moved.y, g_moved.z, g_moved.w};
+  expect_same(la, lb, 6, "line: run time against constant evaluation");
+  expect_same(ga, gb, 4, "plane: run time against constant evaluation");
   constexpr motor<float> r(0.6f, 0, 0, 0.8f, 0, 0, 0, 1);
   constexpr motor<float> c = motor<float>(geometric_antiproduct(q, r));
   const motor<float> c_run(geometric_antiproduct(q, r));
