@@ -173,7 +173,8 @@ inline constexpr bool lane_formula_scalar = false;
 // The choice of form per kind (the header comment and rigid3/two_stage.hpp): the operations per
 // call with nothing hoisted as g++ 12 emits them for SSE2 (a non-inlined call; shuffles, inserts
 // and extracts; other vector operations), shuffles counted twice (half as many shuffle ports), and
-// for the two-stage form also those of its per-item stage.
+// for the two-stage form also those of its per-item stage as written (broadcasts and the line's
+// packing as shuffles).
 //   one stage: point 8 + 17 (33), plane 12 + 21 (45), line 23 + 32 (78); formula 43, 50, 90;
 //   two stages: point 18 + 25 (61), plane 20 + 25 (65), line 37 + 40 (114);
 //   their per-item stage: point 4 + 7 (15), plane 3 + 7 (13), line 10 + 16 (36).
