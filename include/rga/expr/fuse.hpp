@@ -35,6 +35,7 @@
 #include "../core/multivector.hpp"
 #include "expand.hpp"
 #include "polynomial.hpp"
+#include "quadratic_lanes.hpp"
 
 RGA_BEGIN_NAMESPACE
 
@@ -473,7 +474,154 @@ struct fuse_plan {
       else
         return false;
     }
+
   };
+
+  // ---- the quadratic lane form (expr/quadratic_lanes.hpp), for a kernel with a linear argument ----
+  // The argument whose quadratic forms the cells are (every cell term c · x_a x_b, both variables
+  // of that argument, which is not the linear one), or no_linear.
+  static constexpr std::size_t quadratic_arg = [] {
+    if (linear_arg == no_linear || n.vars == 0) return std::size_t(no_linear);
+    const std::size_t g = data.vars[0].group;
+    if (g >= nargs || g == linear_arg) return std::size_t(no_linear);
+    for (std::size_t v = 0; v < n.vars; ++v)
+      if (data.vars[v].group != g) return std::size_t(no_linear);
+    for (std::size_t i = 0; i < n.terms; ++i) {
+      const std::uint32_t node = data.terms[i].node;
+      if (node == no_node || data.nodes[node].parent == no_node || data.nodes[data.nodes[node].parent].parent != no_node)
+        return std::size_t(no_linear);
+    }
+    return g;
+  }();
+  // The two stages on lanes of T: the cells from the quadratic argument's registers (XPos::pos:
+  // its slots' memory positions), the result from the cell registers and u's. The cells are laid
+  // out as the result stage reads them: cell j of slot s (register g = s / W, lane s % W) at
+  // column base_g + (cols_g − count_s) + j, right-aligned as plan_columns lays out every stage.
+  template <class T, class XPos>
+  struct quadratic_form {
+    static constexpr bool quadratic = quadratic_arg != no_linear;
+    static constexpr std::array<shape_t, nargs> shapes{S...};
+    static constexpr std::size_t nx = quadratic ? shape_size(shapes[quadratic_arg]) : 0;
+    static constexpr std::size_t nu = quadratic ? shape_size(shapes[linear_arg]) : 0;
+    static constexpr std::size_t W = lanes::kernel_width<T>(size > nu ? size : nu);
+    struct layout_t {
+      std::array<std::uint32_t, n.cells> cell_pos{};
+      std::size_t positions = 0;
+    };
+    static constexpr layout_t layout = [] {
+      layout_t r{};
+      std::size_t base = 0;
+      for (std::size_t g = 0; g * W < size; ++g) {
+        std::size_t cols = 0;
+        for (std::size_t s = g * W; s < size && s < (g + 1) * W; ++s)
+          cols = data.out_begin[s + 1] - data.out_begin[s] > cols ? data.out_begin[s + 1] - data.out_begin[s] : cols;
+        for (std::size_t s = g * W; s < size && s < (g + 1) * W; ++s) {
+          const std::size_t count = data.out_begin[s + 1] - data.out_begin[s];
+          for (std::size_t j = 0; j < count; ++j)
+            r.cell_pos[data.out_begin[s] + j] = static_cast<std::uint32_t>((base + cols - count + j) * W + s % W);
+        }
+        base += cols;
+      }
+      r.positions = base * W;
+      return r;
+    }();
+    static constexpr std::size_t positions = layout.positions;
+    // the result stage: slot s's terms cell · u_in in order
+    static constexpr std::array<lanes::quad_term, n.cells> result_terms_list = [] {
+      std::array<lanes::quad_term, n.cells> r{};
+      for (std::size_t c = 0; c < n.cells; ++c)
+        r[c] = {layout.cell_pos[c], data.cells[c].in, data.cells[c].negative};
+      return r;
+    }();
+    static constexpr std::array<std::uint32_t, size + 1> result_begin = [] {
+      std::array<std::uint32_t, size + 1> r{};
+      for (std::size_t s = 0; s <= size; ++s) r[s] = data.out_begin[s];
+      return r;
+    }();
+    // the cells: position q's terms in order, both variables as memory positions; the factor
+    // every term of a cell has in common (0 in `scale`: the cell's terms differ in it)
+    struct cell_terms_t {
+      std::array<lanes::quad_term, n.terms> terms{};
+      std::array<std::uint32_t, positions + 1> begin{};
+      std::array<long long, positions> scale{};
+      bool ok = true;
+    };
+    static constexpr cell_terms_t cell_stage = [] {
+      cell_terms_t r{};
+      std::array<std::int32_t, positions> cell_at{};
+      for (auto& c : cell_at) c = -1;
+      for (std::size_t c = 0; c < n.cells; ++c) cell_at[layout.cell_pos[c]] = static_cast<std::int32_t>(c);
+      std::size_t k = 0;
+      for (std::size_t q = 0; q < positions; ++q) {
+        r.begin[q] = static_cast<std::uint32_t>(k);
+        r.scale[q] = 1;
+        if (cell_at[q] < 0) continue;
+        const fuse_cell& c = data.cells[cell_at[q]];
+        r.scale[q] = data.terms[c.begin].coef;
+        for (std::uint32_t i = c.begin; i < c.end; ++i) {
+          const fuse_term& x = data.terms[i];
+          if (x.coef != r.scale[q]) r.ok = false;
+          const fuse_node& nd = data.nodes[x.node];
+          r.terms[k++] = {XPos::pos[data.vars[data.nodes[nd.parent].var].slot], XPos::pos[data.vars[nd.var].slot], x.negative};
+        }
+      }
+      r.begin[positions] = static_cast<std::uint32_t>(k);
+      return r;
+    }();
+    static constexpr std::array<long long, positions> scale = cell_stage.scale;
+    static constexpr lanes::quad_plan<n.terms> cells_plan =
+        lanes::plan_columns<n.terms>(cell_stage.terms.data(), cell_stage.begin.data(), positions, nx, nx, W, true);
+    static constexpr lanes::quad_plan<n.cells> result_plan =
+        lanes::plan_columns<n.cells>(result_terms_list.data(), result_begin.data(), size, positions, nu, W, false);
+    using cells_kernel = lanes::quad_kernel<T, W, n.terms, cells_plan>;
+    using result_kernel = lanes::quad_kernel<T, W, n.cells, result_plan>;
+    // register position to X's slot (no_operand: padding)
+    static constexpr std::array<std::uint32_t, cells_kernel::a_regs * W> slot_at = [] {
+      std::array<std::uint32_t, cells_kernel::a_regs * W> r{};
+      for (auto& x : r) x = no_operand;
+      for (std::size_t k = 0; k < nx; ++k) r[XPos::pos[k]] = static_cast<std::uint32_t>(k);
+      return r;
+    }();
+    static constexpr bool ok = quadratic && lanes::lane_kernel_scalar<T> && cell_stage.ok && cells_plan.ok && result_plan.ok;
+    // Both stages' vector operations (the result stage reads the cell registers as they are).
+    static constexpr std::size_t scalings = [] {
+      std::size_t c = 0;
+      for (std::size_t g = 0; g * W < positions; ++g) {
+        bool any = false;
+        for (std::size_t l = 0; l < W; ++l) any = any || scale[g * W + l] != 1;
+        c += any ? 1 : 0;
+      }
+      return c;
+    }();
+    static constexpr std::size_t registers =
+        cells_kernel::a_regs + cells_kernel::out_regs + result_kernel::b_regs + result_kernel::out_regs;
+    static constexpr std::size_t shuffles = cells_plan.shuffles + result_plan.shuffles;
+    static constexpr std::size_t others = cells_plan.others - cells_plan.out_regs + scalings + result_plan.others - result_plan.a_regs;
+  };
+
+  // The whole kernel on one item in the quadratic lane form: x the quadratic argument, u the
+  // linear one, R the result scalar.
+  template <class T, class R, class XPos, class X, class U>
+  [[nodiscard]] RGA_ALWAYS_INLINE static auto eval_quadratic_lanes(const X& x, const U& u) {
+    using form = quadratic_form<T, XPos>;
+    using cells_k = typename form::cells_kernel;
+    using result_k = typename form::result_kernel;
+    using Vec = typename cells_k::V;
+    Vec x_regs[cells_k::a_regs];
+    lanes::load_positioned<cells_k, form::slot_at>(x_regs, slot_pointers(x), std::make_index_sequence<cells_k::a_regs>{});
+    Vec cell_regs[cells_k::out_regs];
+    lanes::quad_emit<cells_k>(cell_regs, x_regs, x_regs, std::make_index_sequence<cells_k::plan.columns>{});
+    lanes::scale_registers<cells_k, form::scale>(cell_regs, std::make_index_sequence<cells_k::out_regs>{});
+    Vec u_regs[result_k::b_regs];
+    lanes::load_registers<result_k, form::nu>(u_regs, slot_pointers(u), std::make_index_sequence<result_k::b_regs>{});
+    Vec acc[result_k::out_regs];
+    lanes::quad_emit<result_k>(acc, cell_regs, u_regs, std::make_index_sequence<result_k::plan.columns>{});
+    T out[result_k::out_regs * result_k::W];
+    __builtin_memcpy(out, static_cast<const void*>(acc), sizeof out);
+    std::array<R, size> r;
+    for (std::size_t s = 0; s < size; ++s) r[s] = out[s];
+    return make_result<Alg, R, shape>(r);
+  }
 
   // The whole kernel on one item in the lane form: nodes (scalar), cells (lanes or scalar, by
   // the cost rule) into the result stage's registers, the result on lanes. R: the result scalar.
