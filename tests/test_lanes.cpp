@@ -231,6 +231,114 @@ TEST_CASE("the sandwich's lane form equals its scalar stages", "[lanes]") {
   }
 }
 
+// rga::sandwich's quadratic lane form (expr/quadratic_lanes.hpp: the cells from X's registers,
+// then the result stage) against the scalar fused kernel (sandwich_operator's two stages): the
+// same sums term by term, so bit for bit where the compiler does not contract; inf in u stays in
+// the slots it reaches in the scalar kernel.
+template <class X, class U>
+void check_quadratic_lanes(std::mt19937& g, const char* name) {
+  using T = scalar_of<X>;
+  using plan = detail::sandwich_plan<algebra_of<X>, shape_of<X>, shape_of<U>>;
+  using form = typename plan::template quadratic_form<T, detail::memory_positions<X>>;
+  STATIC_REQUIRE(form::ok);
+  for (int trial = 0; trial < 60; ++trial) {
+    const X x = random_value<X>(g);
+    const U u = random_value<U>(g, trial >= 50 ? std::numeric_limits<double>::infinity() : 0);
+    const auto lanes = plan::template eval_quadratic_lanes<T, T, detail::memory_positions<X>>(x, u);
+    const auto scalar = sandwich_operator<algebra_of<X>, T, shape_of<X>, shape_of<U>>(x)(u);
+    const auto chosen = sandwich(x, u);
+    T l[plan::size], s[plan::size], c[plan::size];
+    const auto lp = detail::slot_pointers(lanes);
+    const auto sp = detail::slot_pointers(scalar);
+    const auto cp = detail::slot_pointers(chosen);
+    for (std::size_t k = 0; k < plan::size; ++k) l[k] = *lp.p[k], s[k] = *sp.p[k], c[k] = *cp.p[k];
+    expect_same(l, s, plan::size, name);
+    expect_same(c, s, plan::size, name);
+  }
+  // small integers: every product and sum exact in float, so the lanes give the exact value (the
+  // eager chain in long double, from the tables)
+  std::uniform_int_distribution<int> d(-6, 6);
+  for (int trial = 0; trial < 40; ++trial) {
+    X x{};
+    U u{};
+    auto xp = detail::slot_pointers(x);
+    auto up = detail::slot_pointers(u);
+    for (std::size_t k = 0; k < shape_size(shape_of<X>); ++k) *xp.p[k] = T(d(g));
+    for (std::size_t k = 0; k < shape_size(shape_of<U>); ++k) *up.p[k] = T(d(g));
+    const auto lanes = plan::template eval_quadratic_lanes<T, T, detail::memory_positions<X>>(x, u);
+    basic_multivector<algebra_of<X>, long double, shape_of<X>> lx;
+    basic_multivector<algebra_of<X>, long double, shape_of<U>> lu;
+    auto lxp = detail::slot_pointers(lx);
+    auto lup = detail::slot_pointers(lu);
+    for (std::size_t k = 0; k < shape_size(shape_of<X>); ++k) *lxp.p[k] = *xp.p[k];
+    for (std::size_t k = 0; k < shape_size(shape_of<U>); ++k) *lup.p[k] = *up.p[k];
+    // (the blades that cancel are exactly 0 there, as the sandwich leaves them out)
+    const auto want = to_dense(geometric_antiproduct(geometric_antiproduct(lx, lu), antireverse(lx)));
+    const auto got = to_dense(lanes);
+    for (std::size_t k = 0; k < got.size(); ++k) {
+      INFO(name << " on integers, trial " << trial << ", blade " << k);
+      CHECK((long double)got[k] == want[k]);
+    }
+  }
+}
+
+TEST_CASE("rga::sandwich on lanes equals the scalar fused kernel", "[lanes][sandwich]") {
+  std::mt19937 g(1717);
+  check_quadratic_lanes<motor<float>, point<float>>(g, "motor on point");
+  check_quadratic_lanes<motor<float>, line<float>>(g, "motor on line");
+  check_quadratic_lanes<motor<float>, plane<float>>(g, "motor on plane");
+  check_quadratic_lanes<motor<float>, motor<float>>(g, "motor on motor");
+  check_quadratic_lanes<motor<float>, flector<float>>(g, "motor on flector");
+  check_quadratic_lanes<flector<float>, point<float>>(g, "flector on point");
+  check_quadratic_lanes<flector<float>, motor<float>>(g, "flector on motor");
+  if constexpr (detail::lanes::lane_kernel_scalar<double>) {
+    check_quadratic_lanes<motor<double>, point<double>>(g, "motor on point (double)");
+    check_quadratic_lanes<motor<double>, line<double>>(g, "motor on line (double)");
+    check_quadratic_lanes<flector<double>, line<double>>(g, "flector on line (double)");
+  }
+  // what runs: the lanes for a motor on a point whatever the width; with SSE the motor on a line
+  // stays scalar (18 registers live: it would spill), and the flector on a plane has no lane form
+  // (its cells' terms differ in magnitude), so it keeps the form of fewer operations
+  STATIC_REQUIRE(detail::sandwich_runs_lanes<motor<float>, point<float>>());
+  STATIC_REQUIRE(detail::sandwich_runs_lanes<flector<float>, point<float>>());
+  STATIC_REQUIRE((detail::lanes::lane_bytes != 16 || !detail::sandwich_runs_lanes<motor<float>, line<float>>()));
+  STATIC_REQUIRE((detail::lanes::lane_bytes == 16 || detail::sandwich_runs_lanes<motor<float>, line<float>>()));
+  STATIC_REQUIRE(detail::sandwich_form_of<flector<float>, plane<float>>() == detail::sandwich_form::by_count);
+  // every inexact floating scalar sums as float does (shadow<float>'s references are the program in
+  // its reference type); counting scalars keep the form of fewer operations (op-count tests)
+  STATIC_REQUIRE(detail::sandwich_form_of<motor<double>, line<double>>() == detail::sandwich_form::fused);
+  STATIC_REQUIRE(detail::sandwich_form_of<motor<long double>, point<long double>>() == detail::sandwich_form::fused);
+  STATIC_REQUIRE(detail::sandwich_form_of<motor<rga_test::counted>, point<rga_test::counted>>() ==
+                 detail::sandwich_form::by_count);
+  STATIC_REQUIRE(!detail::sandwich_runs_lanes<motor<long double>, point<long double>>());
+}
+
+TEST_CASE("rga::sandwich in float on lanes agrees with the sandwich in double", "[lanes][sandwich]") {
+  std::mt19937 g(17);
+  std::uniform_real_distribution<double> d(-10, 10);
+  for (int trial = 0; trial < 100; ++trial) {
+    const motor<double> qd = unit_motor(g);
+    const motor<float> q(float(qd.vx), float(qd.vy), float(qd.vz), float(qd.vw), float(qd.mx), float(qd.my), float(qd.mz),
+                         float(qd.mw));
+    const motor<double> qr(q.vx, q.vy, q.vz, q.vw, q.mx, q.my, q.mz, q.mw);  // the float motor, exactly
+    const point<float> p(float(d(g)), float(d(g)), float(d(g)), 1.0f);
+    const line<float> l = wedge(p, point<float>(float(d(g)), float(d(g)), float(d(g))));
+    const plane<float> h(float(d(g) / 10), float(d(g) / 10), float(d(g) / 10), float(d(g)));
+    // the reference: the plain products in double (core/products.hpp), not the fused kernel
+    const auto ref = [&](const auto& u) { return geometric_antiproduct(geometric_antiproduct(qr, u), antireverse(qr)); };
+    // (compared on all 16 blades: those the sandwich leaves out are rounding residues there)
+    CHECK(rel_error<float>(sandwich(q, p), ref(point<double>(p.x, p.y, p.z, p.w))) < 4e-6f);
+    CHECK(rel_error<float>(sandwich(q, l), ref(line<double>(l.vx, l.vy, l.vz, l.mx, l.my, l.mz))) < 4e-6f);
+    CHECK(rel_error<float>(sandwich(q, h), ref(plane<double>(h.x, h.y, h.z, h.w))) < 4e-6f);
+  }
+  // constant evaluation takes the scalar fused kernel: the same bits
+  constexpr motor<float> cq(0, 0, 0.6f, 0.8f, 0.3f, -0.4f, 0, 0);
+  constexpr point<float> cp(1, 2, 3, 1);
+  constexpr point<float> at_compile_time(sandwich(cq, cp));
+  const point<float> at_run_time(sandwich(cq, cp));
+  if constexpr (bit_exact) CHECK(std::memcmp(&at_compile_time, &at_run_time, sizeof at_run_time) == 0);
+}
+
 TEST_CASE("transform in float on lanes agrees with the formula in double", "[lanes]") {
   // transform runs its formulas on lanes (rigid3/lane_formulas.hpp), not the sandwich's lane form
   // (rigid3/lane_transform.hpp says why); the lane form the cost rule chooses for points and planes

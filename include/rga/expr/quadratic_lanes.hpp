@@ -204,7 +204,7 @@ template <std::size_t Cols>
       bool none[max_kernel_lanes] = {};
       if (new_a) p.shuffles += shuffle_cost(false, false, true, d.ai, none, W);
       if (new_b) p.shuffles += d.b0 == d.b1 ? 1 : shuffle_cost(false, false, false, d.bi, live, W);
-      p.others += 1 + (c.starts ? 0 : 1) + (c.flip_any ? 1 : 0) + (c.clear ? 1 : 0);
+      p.others += 1 + (c.starts ? 0 : 1) + (c.flip_any ? 1 : 0) + (c.clear ? 2 : 0);
       ++p.columns;
     }
   }
@@ -260,7 +260,11 @@ RGA_ALWAYS_INLINE void quad_column_emit(typename K::V* acc, const typename K::V*
     acc[c.out] = prod;
   } else {
     V s = acc[c.out];
-    if constexpr (c.clear) s = (V)((M)s & M{(c.keep[I] ? S(-1) : S(0))...});
+    if constexpr (c.clear) {
+      // −0 in the lanes starting here: −0 + p = p and −0 − p = −p exactly, zeros' signs included
+      constexpr S sign_bit = S(std::make_unsigned_t<S>(1) << (8 * sizeof(S) - 1));
+      s = (V)(((M)s & M{(c.keep[I] ? S(-1) : S(0))...}) | M{(c.keep[I] ? S(0) : sign_bit)...});
+    }
     if constexpr (c.sub)
       acc[c.out] = s - prod;
     else

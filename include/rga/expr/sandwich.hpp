@@ -13,6 +13,7 @@
 #include <array>
 #include <cstddef>
 #include <tuple>
+#include <limits>
 #include <type_traits>
 #include <utility>
 
@@ -112,47 +113,48 @@ struct sandwich_body {
 template <class Alg, shape_t SX, shape_t SU>
 using sandwich_plan = fuse_plan<sandwich_body, Alg, SX, SU>;
 
-// The scalar whose form a sandwich of scalar T follows: T, or the working type of a scalar that
-// computes T's values alongside its own (shadow<float>: its working values are float's bit for
-// bit, so it runs the kernel float runs, as scalar code).
+// The forms of X ⟇ u ⟇ X̰. A float program takes the quadratic lane form (expr/quadratic_lanes.hpp:
+// the cells from X's registers, then the result from theirs; both stages per call, nothing left to
+// hoisting), whose values are the scalar fused kernel's bit for bit. So that a float program and
+// the same program in double, in a multiprecision type or in shadow<float> (its working values:
+// float's; its references: the program in H) compute the same sums, every inexact floating scalar
+// takes the fused kernel wherever float has the lane form, whatever the count of the eager chain
+// (which also sends its intermediate through memory: the motor on a plane at -O2, 14.8 ns per call
+// out of line, 48–90 inlined, the fused kernel 8.5–11.3); the lanes run where the scalar takes
+// them and their cost rule holds (sandwich_runs_lanes). Other scalars (counting, intervals, dual
+// numbers, symbolic, exact): the form of fewer operations, as before.
+enum class sandwich_form { by_count, fused };
 template <class T>
-struct lane_twin {
-  using type = T;
-};
-template <class T>
-  requires requires { typename T::working_type; }
-struct lane_twin<T> {
-  using type = typename T::working_type;
-};
+inline constexpr bool inexact_floating =
+    std::numeric_limits<T>::is_specialized && !std::numeric_limits<T>::is_integer && !std::numeric_limits<T>::is_exact;
 
-// The form of X ⟇ u ⟇ X̰ for scalars that take lanes (float; double with 256-bit lanes) and those
-// that follow them (lane_twin): the quadratic lane form (expr/quadratic_lanes.hpp: the cells from
-// X's registers, then the result from theirs; both stages per call, nothing left to hoisting)
-// where its vector operations, shuffles included, are fewer than the scalar operations of the form
-// taken otherwise and its registers fit the target's; else the scalar fused kernel, not the eager
-// chain even where that counts fewer operations: its intermediate goes through memory (the motor
-// on a plane at -O2: 14.8 ns per call out of line, 48–90 inlined, the fused kernel 8.5–11.3).
-// Other scalars (multiprecision, counting, symbolic): the form of fewer operations.
-enum class sandwich_form { by_count, fused, lanes };
 template <class X, class U>
 [[nodiscard]] consteval sandwich_form sandwich_form_of() {
   using T = common_scalar_t<scalar_of<X>, scalar_of<U>>;
-  using L = typename lane_twin<T>::type;
   if constexpr (!std::is_same_v<algebra_of<X>, algebra_of<U>> || !std::is_same_v<scalar_of<X>, T> ||
-                !std::is_same_v<scalar_of<U>, T> || !lanes::lane_kernel_scalar<L>) {
+                !std::is_same_v<scalar_of<U>, T> || !inexact_floating<T> || !lanes::lane_kernel_scalar<float>) {
     return sandwich_form::by_count;
   } else {
     using plan = sandwich_plan<algebra_of<X>, shape_of<X>, shape_of<U>>;
-    using form = typename plan::template quadratic_form<L, memory_positions<X>>;
-    if constexpr (!form::ok) {
-      return sandwich_form::fused;
-    } else {
-      constexpr eager_estimate e = eager_of<plan::shape, decltype(sandwich_body{}(lazy(std::declval<const X&>()), lazy(std::declval<const U&>())))>::value;
-      constexpr std::size_t scalar_ops =
-          e.shape == plan::shape && e.cost.total() < plan::cost.total() ? e.cost.total() : plan::cost.total();
-      return form::registers <= lanes::vector_registers && form::shuffles + form::others < scalar_ops ? sandwich_form::lanes
-                                                                                                    : sandwich_form::fused;
-    }
+    return plan::template quadratic_form<float, memory_positions<X>>::ok ? sandwich_form::fused : sandwich_form::by_count;
+  }
+}
+
+// Whether the lanes run for scalar T (which takes the fused form): where its quadratic lane form's
+// vector operations, shuffles included, are fewer than the scalar fused kernel's operations (what
+// runs otherwise) and its registers fit the target's.
+template <class X, class U>
+[[nodiscard]] consteval bool sandwich_runs_lanes() {
+  using T = scalar_of<X>;
+  if constexpr (!lanes::lane_kernel_scalar<T>) {
+    return false;
+  } else {
+    using plan = sandwich_plan<algebra_of<X>, shape_of<X>, shape_of<U>>;
+    using form = typename plan::template quadratic_form<T, memory_positions<X>>;
+    if constexpr (!form::ok)
+      return false;
+    else
+      return form::registers <= lanes::vector_registers && form::shuffles + form::others < plan::cost.total();
   }
 }
 }  // namespace detail
@@ -199,16 +201,17 @@ template <shape_t SU, value X>
 
 // X ⟇ u ⟇ antireverse(X), holding only the blades that do not cancel.
 //
-// For scalars that take lanes (detail::sandwich_form_of) the function is inlined whole: the lane
-// form is a few dozen vector operations, whose call would pass the result through memory.
+// For inexact floating scalars where float has the lane form (detail::sandwich_form_of) the
+// function is inlined whole: the lane form is a few dozen vector operations, whose call would pass
+// the result through memory.
 template <value X, value U>
   requires(detail::sandwich_form_of<X, U>() != detail::sandwich_form::by_count)
 [[nodiscard]] RGA_ALWAYS_INLINE constexpr auto sandwich(const X& x, const U& u) {
   using T = common_scalar_t<scalar_of<X>, scalar_of<U>>;
   using plan = detail::sandwich_plan<algebra_of<X>, shape_of<X>, shape_of<U>>;
-  // The lanes at run time; the scalar fused kernel, the same values bit for bit, in constant
-  // evaluation and for a scalar that follows float's form (lane_twin).
-  if constexpr (detail::sandwich_form_of<X, U>() == detail::sandwich_form::lanes && detail::lanes::lane_kernel_scalar<T>)
+  // The lanes at run time where they pay; the scalar fused kernel, the same values bit for bit,
+  // in constant evaluation and elsewhere.
+  if constexpr (detail::sandwich_runs_lanes<X, U>())
     if (!std::is_constant_evaluated()) return plan::template eval_quadratic_lanes<T, T, detail::memory_positions<X>>(x, u);
   return sandwich_operator<algebra_of<X>, T, shape_of<X>, shape_of<U>>(x)(u);
 }
