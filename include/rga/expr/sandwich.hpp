@@ -131,8 +131,8 @@ inline constexpr bool inexact_floating =
 template <class X, class U>
 [[nodiscard]] consteval sandwich_form sandwich_form_of() {
   using T = common_scalar_t<scalar_of<X>, scalar_of<U>>;
-  if constexpr (!std::is_same_v<algebra_of<X>, algebra_of<U>> || !std::is_same_v<scalar_of<X>, T> ||
-                !std::is_same_v<scalar_of<U>, T> || !inexact_floating<T> || !lanes::lane_kernel_scalar<float>) {
+  // (by the common scalar alone: a float motor on a double plane sums as a double motor does)
+  if constexpr (!std::is_same_v<algebra_of<X>, algebra_of<U>> || !inexact_floating<T> || !lanes::lane_kernel_scalar<float>) {
     return sandwich_form::by_count;
   } else {
     using plan = sandwich_plan<algebra_of<X>, shape_of<X>, shape_of<U>>;
@@ -146,7 +146,7 @@ template <class X, class U>
 template <class X, class U>
 [[nodiscard]] consteval bool sandwich_runs_lanes() {
   using T = scalar_of<X>;
-  if constexpr (!lanes::lane_kernel_scalar<T>) {
+  if constexpr (!lanes::lane_kernel_scalar<T> || !std::is_same_v<scalar_of<U>, T>) {
     return false;
   } else {
     using plan = sandwich_plan<algebra_of<X>, shape_of<X>, shape_of<U>>;
