@@ -13,6 +13,7 @@
 #include <array>
 #include <cstddef>
 #include <tuple>
+#include <limits>
 #include <type_traits>
 #include <utility>
 
@@ -111,6 +112,51 @@ struct sandwich_body {
 };
 template <class Alg, shape_t SX, shape_t SU>
 using sandwich_plan = fuse_plan<sandwich_body, Alg, SX, SU>;
+
+// The forms of X ⟇ u ⟇ X̰. A float program takes the quadratic lane form (expr/quadratic_lanes.hpp:
+// the cells from X's registers, then the result from theirs; both stages per call, nothing left to
+// hoisting), whose values are the scalar fused kernel's bit for bit. So that a float program and
+// the same program in double, in a multiprecision type or in shadow<float> (its working values:
+// float's; its references: the program in H) compute the same sums, every inexact floating scalar
+// takes the fused kernel wherever float has the lane form, whatever the count of the eager chain
+// (which also sends its intermediate through memory: the motor on a plane at -O2, 14.8 ns per call
+// out of line, 48–90 inlined, the fused kernel 8.5–11.3); the lanes run where the scalar takes
+// them and their cost rule holds (sandwich_runs_lanes). Other scalars (counting, intervals, dual
+// numbers, symbolic, exact): the form of fewer operations, as before.
+enum class sandwich_form { by_count, fused };
+template <class T>
+inline constexpr bool inexact_floating =
+    std::numeric_limits<T>::is_specialized && !std::numeric_limits<T>::is_integer && !std::numeric_limits<T>::is_exact;
+
+template <class X, class U>
+[[nodiscard]] consteval sandwich_form sandwich_form_of() {
+  using T = common_scalar_t<scalar_of<X>, scalar_of<U>>;
+  // (by the common scalar alone: a float motor on a double plane sums as a double motor does)
+  if constexpr (!std::is_same_v<algebra_of<X>, algebra_of<U>> || !inexact_floating<T> || !lanes::lane_kernel_scalar<float>) {
+    return sandwich_form::by_count;
+  } else {
+    using plan = sandwich_plan<algebra_of<X>, shape_of<X>, shape_of<U>>;
+    return plan::template quadratic_form<float, memory_positions<X>>::ok ? sandwich_form::fused : sandwich_form::by_count;
+  }
+}
+
+// Whether the lanes run for scalar T (which takes the fused form): where its quadratic lane form's
+// vector operations, shuffles included, are fewer than the scalar fused kernel's operations (what
+// runs otherwise) and its registers fit the target's.
+template <class X, class U>
+[[nodiscard]] consteval bool sandwich_runs_lanes() {
+  using T = scalar_of<X>;
+  if constexpr (!lanes::lane_kernel_scalar<T> || !std::is_same_v<scalar_of<U>, T>) {
+    return false;
+  } else {
+    using plan = sandwich_plan<algebra_of<X>, shape_of<X>, shape_of<U>>;
+    using form = typename plan::template quadratic_form<T, memory_positions<X>>;
+    if constexpr (!form::ok)
+      return false;
+    else
+      return form::registers <= lanes::vector_registers && form::shuffles + form::others < plan::cost.total();
+  }
+}
 }  // namespace detail
 
 // The linear map u -> X ⟇ u ⟇ ~X for operands of shape SU, with its cells evaluated once.
@@ -154,7 +200,23 @@ template <shape_t SU, value X>
 }
 
 // X ⟇ u ⟇ antireverse(X), holding only the blades that do not cancel.
+//
+// For inexact floating scalars where float has the lane form (detail::sandwich_form_of) the
+// function is inlined whole: the lane form is a few dozen vector operations, whose call would pass
+// the result through memory.
 template <value X, value U>
+  requires(detail::sandwich_form_of<X, U>() != detail::sandwich_form::by_count)
+[[nodiscard]] RGA_ALWAYS_INLINE constexpr auto sandwich(const X& x, const U& u) {
+  using T = common_scalar_t<scalar_of<X>, scalar_of<U>>;
+  using plan = detail::sandwich_plan<algebra_of<X>, shape_of<X>, shape_of<U>>;
+  // The lanes at run time where they pay; the scalar fused kernel, the same values bit for bit,
+  // in constant evaluation and elsewhere.
+  if constexpr (detail::sandwich_runs_lanes<X, U>())
+    if (!std::is_constant_evaluated()) return plan::template eval_quadratic_lanes<T, T, detail::memory_positions<X>>(x, u);
+  return sandwich_operator<algebra_of<X>, T, shape_of<X>, shape_of<U>>(x)(u);
+}
+template <value X, value U>
+  requires(detail::sandwich_form_of<X, U>() == detail::sandwich_form::by_count)
 [[nodiscard]] constexpr auto sandwich(const X& x, const U& u) {
   check_same_algebra<X, U>();
   // The cells in the common scalar type, as fuse computes them (a float motor on a double point
