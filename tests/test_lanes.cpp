@@ -261,10 +261,10 @@ TEST_CASE("transform in float on lanes agrees with the formula in double", "[lan
   }
 }
 
-// The packed motor products (what the per-item rule picks with 16-byte lanes; binary_product does
-// not run them yet: lanes::packed_products_ship, core/lane_kernel.hpp). On small integers every
-// product and sum is exact in float, so any order of the sums gives the exact value: the product
-// in long double, term by term from Lengyel's table through the scalar kernel.
+// The packed motor products (what the per-item rule picks with 16-byte lanes, and binary_product
+// then runs: core/packed_kernel.hpp). On small integers every product and sum is exact in float, so
+// any order of the sums gives the exact value: the product in long double, term by term from
+// Lengyel's table through the scalar kernel.
 template <class Op>
 void check_packed_motor_product_exact() {
   using Plan = detail::binary_plan<rigid3, Op, shape_of<motor<float>>, shape_of<motor<float>>>;
@@ -277,8 +277,6 @@ void check_packed_motor_product_exact() {
   STATIC_REQUIRE((!sse || K::chosen_per_item));
   STATIC_REQUIRE((!sse || K::lp.columns == 12));
   STATIC_REQUIRE((!sse || K::lp.shuffles == 14));
-  // binary_product keeps the scalar kernel (shadow<float>'s bit-for-bit contract)
-  STATIC_REQUIRE(!detail::lanes::packed_product_runs<K>());
   std::mt19937 g(3);
   std::uniform_int_distribution<int> d(-9, 9);
   for (int trial = 0; trial < 300; ++trial) {
@@ -294,9 +292,12 @@ void check_packed_motor_product_exact() {
     else
       w = motor<long double>(geometric_product(la, lb));
     const long double want[] = {w.vx, w.vy, w.vz, w.vw, w.mx, w.my, w.mz, w.mw};
+    float rendered[8];  // the scalar rendering that constant evaluation runs
+    detail::lanes::packed_eval<K, P, P, Plan::size, 8, 8>(rendered, detail::slot_pointers(a), detail::slot_pointers(b));
     for (std::size_t k = 0; k < 8; ++k) {
       INFO("trial " << trial << ", component " << k);
       CHECK((long double)got[k] == want[k]);
+      CHECK((long double)rendered[k] == want[k]);
     }
   }
 }
@@ -358,6 +359,62 @@ TEST_CASE("the per-item transforms on lanes equal the scalar formulas", "[lanes]
   STATIC_REQUIRE(!lanes_taken<rga_test::counted, rga_test::counted, point_lane_cost>());
   check_lane_formulas<float>();
   if constexpr (lane_formula_scalar<double>) check_lane_formulas<double>();
+}
+
+// The packed products' scalar rendering (packed_eval, what constant evaluation runs) against the
+// lanes (packed_emit), bit for bit on random floats, where their sums round (not on integers):
+// the same operations in the same order per lane. Contraction into multiply-adds (Clang's
+// default) may make them differ by an ulp; there within the rounding.
+template <class Op, class A, class B>
+void check_rendering(std::mt19937& g, int& rendered) {
+  using Plan = detail::binary_plan<rigid3, Op, shape_of<A>, shape_of<B>>;
+  constexpr std::size_t na = shape_size(shape_of<A>), nb = shape_size(shape_of<B>);
+  using R = result_type_t<rigid3, float, Plan::shape>;
+  using PA = detail::memory_positions<A>;
+  using PB = detail::memory_positions<B>;
+  using PR = detail::memory_positions<R>;
+  using K = detail::lanes::packed_kernel<float, Plan, Plan::term_count, Plan::size, na, nb, PA, PB, PR>;
+  if constexpr (K::lp.ok) {
+    ++rendered;
+    for (int trial = 0; trial < 50; ++trial) {
+      const A a = random_value<A>(g, trial == 49 ? std::numeric_limits<double>::infinity() : 0);
+      const B b = random_value<B>(g);
+      float lanes[Plan::size], scalar[Plan::size];
+      detail::lanes::packed_emit<K, PA, PB, Plan::size, na, nb>(lanes, detail::slot_pointers(a), detail::slot_pointers(b));
+      detail::lanes::packed_eval<K, PA, PB, Plan::size, na, nb>(scalar, detail::slot_pointers(a), detail::slot_pointers(b));
+      expect_same(lanes, scalar, Plan::size, "packed rendering");
+    }
+  }
+}
+
+TEST_CASE("the packed kernels' scalar rendering gives the lanes' bits", "[lanes]") {
+  std::mt19937 g(11);
+  int rendered = 0;
+  check_rendering<ops::geometric_antiproduct, motor<float>, motor<float>>(g, rendered);
+  check_rendering<ops::geometric_product, motor<float>, motor<float>>(g, rendered);
+  check_rendering<ops::geometric_antiproduct, flector<float>, flector<float>>(g, rendered);
+  check_rendering<ops::geometric_antiproduct, motor<float>, line<float>>(g, rendered);
+  check_rendering<ops::geometric_product, motor<float>, flector<float>>(g, rendered);
+  check_rendering<ops::wedge, line<float>, point<float>>(g, rendered);
+  check_rendering<ops::antiwedge, plane<float>, line<float>>(g, rendered);
+  CHECK(rendered == 7);
+}
+
+// A float product that binary_product runs on packed lanes gives the same bits constant evaluated
+// (packed_eval) and at run time (packed_emit), without contraction.
+TEST_CASE("packed products: constant evaluation and run time agree bit for bit", "[lanes]") {
+  constexpr motor<float> q(0.1f, -0.7f, 0.3f, 0.6f, 0.25f, -1.3f, 0.7f, 0.01f);
+  constexpr motor<float> r(-0.35f, 0.2f, 0.9f, 0.15f, 0.6f, 0.45f, -0.8f, 0.3f);
+  using Plan = detail::binary_plan<rigid3, ops::geometric_antiproduct, shape_of<motor<float>>, shape_of<motor<float>>>;
+  using P = detail::memory_positions<motor<float>>;
+  using K = detail::lanes::packed_kernel<float, Plan, Plan::term_count, Plan::size, 8, 8, P, P, P>;
+  STATIC_REQUIRE((detail::lanes::lane_bytes != 16 || K::chosen_per_item));
+  constexpr motor<float> c = geometric_antiproduct(q, r), d = geometric_product(q, r);
+  const motor<float> c_run = geometric_antiproduct(q, r), d_run = geometric_product(q, r);
+  const float want[] = {c.vx, c.vy, c.vz, c.vw, c.mx, c.my, c.mz, c.mw, d.vx, d.vy, d.vz, d.vw, d.mx, d.my, d.mz, d.mw};
+  const float got[] = {c_run.vx, c_run.vy, c_run.vz, c_run.vw, c_run.mx, c_run.my, c_run.mz, c_run.mw,
+                       d_run.vx, d_run.vy, d_run.vz, d_run.vw, d_run.mx, d_run.my, d_run.mz, d_run.mw};
+  expect_same(got, want, 16, "constant evaluated against run time");
 }
 
 TEST_CASE("constant evaluation takes the scalar kernels", "[lanes]") {

@@ -33,6 +33,7 @@
 #include <boost/multiprecision/cpp_bin_float.hpp>
 
 #include "core/multivector.hpp"
+#include "core/split_scalar.hpp"
 
 RGA_BEGIN_NAMESPACE
 
@@ -473,6 +474,19 @@ class shadow_log {
 };
 
 RGA_END_NAMESPACE
+
+// A product of values of shadows computes its working parts as T's product of the working parts
+// (the very kernel a T program runs: on vector lanes for float where rga takes them, summing the
+// terms in the lane kernel's order) and its reference parts as H's product (core/split_scalar.hpp).
+template <class T, class H>
+struct rga::detail::split_scalar<rga::shadow<T, H>> {
+  static constexpr bool split = true;
+  using working_type = T;
+  using reference_type = H;
+  [[nodiscard]] static constexpr const T& working(const rga::shadow<T, H>& x) { return x.working(); }
+  [[nodiscard]] static constexpr const H& reference(const rga::shadow<T, H>& x) { return x.reference(); }
+  [[nodiscard]] static constexpr rga::shadow<T, H> join(const T& w, const H& r) { return rga::shadow<T, H>::from_parts(w, r); }
+};
 
 // line_to_line computes float in double (rigid3/screw.hpp): shadow<float> in shadow<double>, so that
 // its working values are the float program's.

@@ -11,6 +11,8 @@
 #include "kernel.hpp"
 #include "lane_kernel.hpp"
 #include "multivector.hpp"
+#include "packed_kernel.hpp"
+#include "split_scalar.hpp"
 #include "tables.hpp"
 
 RGA_BEGIN_NAMESPACE
@@ -155,49 +157,116 @@ struct memory_positions {
       sizeof(V) == shape_size(shape_of<V>) * sizeof(scalar_of<V>);
 };
 
+// V with scalar U: the same template (the float program's motor<float> for a motor<shadow<float>>),
+// else the type a computation of V's shape in U gives.
+template <class V, class U>
+struct with_scalar {
+  using type = result_type_t<algebra_of<V>, U, shape_of<V>>;
+};
+template <template <class> class X, class S, class U>
+  requires value<X<U>> && (shape_of<X<U>> == shape_of<X<S>>)
+struct with_scalar<X<S>, U> {
+  using type = X<U>;
+};
+template <class Alg, class S, shape_t Shape, class U>
+struct with_scalar<basic_multivector<Alg, S, Shape>, U> {
+  using type = basic_multivector<Alg, U, Shape>;
+};
+
+template <class Op, shape_t Keep, class A, class B>
+[[nodiscard]] constexpr auto split_product(const A& a, const B& b);
+
 // The whole product in one function: one pack expansion over the plan's terms, in slot order
 // (positive terms first within a slot, as the plan lists them). No function per slot or per term,
 // and no inner lambda: the number of functions per product is what compile time grows with (each
 // is a function the optimizer processes and inlines), far more than the number of terms.
+// float (and double with 256-bit lanes): the packed lane kernel where the per-item rule picks it
+// (core/packed_kernel.hpp; in constant evaluation its scalar rendering, the same values), else
+// the column lane kernel where its rule picks it, else the scalar one; a split scalar (a shadow):
+// each part by its own type's product (split_product).
 template <class Op, shape_t Keep, class A, class B, std::size_t... K>
 [[nodiscard]] constexpr auto binary_product(const A& a, const B& b, std::index_sequence<K...> terms) {
   using Alg = algebra_of<A>;
   using T = common_scalar_t<scalar_of<A>, scalar_of<B>>;
   using Plan = binary_plan<Alg, Op, shape_of<A>, shape_of<B>, Keep>;
-  std::array<T, Plan::size> r;  // every slot is assigned by its first term
-  // float (and double with 256-bit lanes): the lane back end where its cost rule chooses it
-  // (core/lane_kernel.hpp); constant evaluation and every other scalar: the scalar one.
-  if constexpr (lanes::lane_kernel_scalar<T>) {
-    constexpr std::size_t na = shape_size(shape_of<A>), nb = shape_size(shape_of<B>);
-    using R = result_type_t<Alg, T, Plan::shape>;
-    using PK = lanes::packed_kernel<T, Plan, Plan::term_count, Plan::size, na, nb, memory_positions<A>,
-                                    memory_positions<B>, memory_positions<R>>;
-    using LK = lanes::lane_kernel<T, Plan, Plan::term_count, Plan::size, na, nb>;
-    if constexpr (lanes::packed_product_runs<PK>()) {
-      if (!std::is_constant_evaluated()) {
-        if constexpr (memory_positions<R>::direct) {
+  if constexpr (split_scalar<T>::split) {
+    return split_product<Op, Keep>(a, b);
+  } else {
+    std::array<T, Plan::size> r;  // every slot is assigned by its first term
+    if constexpr (lanes::lane_kernel_scalar<T>) {
+      constexpr std::size_t na = shape_size(shape_of<A>), nb = shape_size(shape_of<B>);
+      using R = result_type_t<Alg, T, Plan::shape>;
+      using PA = memory_positions<A>;
+      using PB = memory_positions<B>;
+      using PR = memory_positions<R>;
+      using PK = lanes::packed_kernel<T, Plan, Plan::term_count, Plan::size, na, nb, PA, PB, PR>;
+      using LK = lanes::lane_kernel<T, Plan, Plan::term_count, Plan::size, na, nb>;
+      if constexpr (PK::chosen_per_item) {
+        T buf[Plan::size];  // in the result's memory order
+        if (std::is_constant_evaluated()) {
+          lanes::packed_eval<PK, PA, PB, Plan::size, na, nb>(buf, slot_pointers(a), slot_pointers(b));
+        } else if constexpr (PR::direct) {
           R res;
-          lanes::packed_emit<PK, memory_positions<A>, memory_positions<B>, Plan::size, na, nb>(
-              static_cast<void*>(&res), slot_pointers(a), slot_pointers(b));
+          lanes::packed_emit<PK, PA, PB, Plan::size, na, nb>(static_cast<void*>(&res), slot_pointers(a), slot_pointers(b));
           return res;
         } else {
-          T buf[Plan::size];
-          lanes::packed_emit<PK, memory_positions<A>, memory_positions<B>, Plan::size, na, nb>(
-              static_cast<void*>(buf), slot_pointers(a), slot_pointers(b));
-          [&]<std::size_t... S>(std::index_sequence<S...>) { ((r[S] = buf[memory_positions<R>::pos[S]]), ...); }(
-              std::make_index_sequence<Plan::size>{});
-          return make_result<Alg, T, Plan::shape>(r);
+          lanes::packed_emit<PK, PA, PB, Plan::size, na, nb>(static_cast<void*>(buf), slot_pointers(a), slot_pointers(b));
         }
-      }
-    } else if constexpr (LK::chosen_per_item) {
-      if (!std::is_constant_evaluated()) {
-        lanes::lane_emit<LK, Plan::size, shape_size(shape_of<A>), shape_size(shape_of<B>)>(r.data(), slot_pointers(a),
-                                                                                           slot_pointers(b));
+        [&]<std::size_t... S>(std::index_sequence<S...>) { ((r[S] = buf[PR::pos[S]]), ...); }(
+            std::make_index_sequence<Plan::size>{});
+        return make_result<Alg, T, Plan::shape>(r);
+      } else {
+        if constexpr (LK::chosen_per_item) {
+          if (!std::is_constant_evaluated()) {
+            lanes::lane_emit<LK, Plan::size, na, nb>(r.data(), slot_pointers(a), slot_pointers(b));
+            return make_result<Alg, T, Plan::shape>(r);
+          }
+        }
+        emit<T, Plan>(r.data(), slot_pointers(a), slot_pointers(b), terms);
         return make_result<Alg, T, Plan::shape>(r);
       }
+    } else {
+      emit<T, Plan>(r.data(), slot_pointers(a), slot_pointers(b), terms);
+      return make_result<Alg, T, Plan::shape>(r);
     }
   }
-  emit<T, Plan>(r.data(), slot_pointers(a), slot_pointers(b), terms);
+}
+
+// The product of values of a split scalar (core/split_scalar.hpp): the working parts as values of
+// the working type (the same named types), multiplied by that type's product, the reference parts
+// by the reference type's, joined slot by slot.
+template <class Op, shape_t Keep, class A, class B>
+[[nodiscard]] constexpr auto split_product(const A& a, const B& b) {
+  using Alg = algebra_of<A>;
+  using T = common_scalar_t<scalar_of<A>, scalar_of<B>>;
+  using S = split_scalar<T>;
+  using AW = typename with_scalar<A, typename S::working_type>::type;
+  using AH = typename with_scalar<A, typename S::reference_type>::type;
+  using BW = typename with_scalar<B, typename S::working_type>::type;
+  using BH = typename with_scalar<B, typename S::reference_type>::type;
+  AW aw{};
+  AH ah{};
+  BW bw{};
+  BH bh{};
+  const auto split = [](const auto& x, auto& w, auto& h) {
+    const auto px = slot_pointers(x);
+    const auto pw = slot_pointers(w);
+    const auto ph = slot_pointers(h);
+    for (std::size_t k = 0; k < shape_size(shape_of<std::remove_cvref_t<decltype(x)>>); ++k) {
+      const T s = convert_scalar<T>(*px.p[k]);
+      *pw.p[k] = S::working(s);
+      *ph.p[k] = S::reference(s);
+    }
+  };
+  split(a, aw, ah);
+  split(b, bw, bh);
+  const auto w = binary_product<Op, Keep>(aw, bw, binary_terms<Op, Keep, AW, BW>{});
+  const auto h = binary_product<Op, Keep>(ah, bh, binary_terms<Op, Keep, AH, BH>{});
+  using Plan = binary_plan<Alg, Op, shape_of<A>, shape_of<B>, Keep>;
+  std::array<T, Plan::size> r;
+  const auto pw = slot_pointers(w);
+  const auto ph = slot_pointers(h);
+  for (std::size_t k = 0; k < Plan::size; ++k) r[k] = S::join(*pw.p[k], *ph.p[k]);
   return make_result<Alg, T, Plan::shape>(r);
 }
 

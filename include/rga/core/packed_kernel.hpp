@@ -1,0 +1,410 @@
+// The packed lane kernel of a product of two values (issue 17): the operands' and the result's
+// registers hold the values' members in memory order (a motor: [vx vy vz vw], [mx my mz mw]), so
+// each register is one load or store, and each multiply reads one register of each operand
+// through a one-source shuffle (none where the operand is used as it is, and one per distinct
+// shuffle of a register: the compiler computes it once).
+//
+// The plan (plan_packed) groups the terms once, per result register and per pair of operand
+// registers (ra, rb) they read: the W x W lane pattern of the group (result lane, b's lane) ->
+// the term, and (result lane, a's lane) -> the term. A product of basis blades fixes a's blade
+// from the result's and b's (and b's from the result's and a's), so each pattern holds at most one
+// term per cell, and the group is covered by at most W multiplies in one of two ways: multiply j
+// broadcasts b's lane j and shuffles a (the lanes of a's slots paired with b's lane j), or the
+// same with the roles of a and b exchanged. The planner takes the one with the fewer operations
+// (new shuffles, masks, coefficient vectors), b's broadcasts on a tie; a pattern with two terms in
+// a cell (a term list not from a blade table) is covered lane by lane instead. A lane whose slot
+// has no term in a multiply is masked to +0. The signs go into partial sums: the multiplies of a
+// result register whose lanes need the same sign flips are added (those needing the opposite
+// flips subtracted) before one xor of the sign bits; a coefficient other than ±1 goes into a
+// coefficient vector on a's shuffle. No search over candidates and no rescan of the terms per
+// multiply: g++'s constant evaluator is slow per step, and this plan is evaluated by every TU
+// that composes two motors (docs/compile_time.md).
+//
+// Per slot the terms are summed in the order of the multiplies, not of the term list: another
+// rounding than the scalar kernel's (tests/test_lanes.cpp bounds it). packed_eval renders the
+// same plan in scalar code for constant evaluation: the same multiplies, negations and sums per
+// lane in the same order, so a product of floats is bit for bit the same whether constant
+// evaluated or run (where the compiler does not contract a multiply and an add into an fma).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <type_traits>
+#include <utility>
+
+#include "config.hpp"
+#include "kernel.hpp"
+#include "lane_kernel.hpp"
+#include "lanes.hpp"
+
+RGA_BEGIN_NAMESPACE
+
+namespace detail::lanes {
+
+// A multiply of a packed plan: lane l is (a[ra][ai[l]] · coef[l] if coef_vec) · b[rb][bi[l]] into
+// partial sum `part`; coef[l] = 0: no term in lane l (masked to +0 where the lane's slot is live).
+template <std::size_t W>
+struct packed_column {
+  std::uint32_t part = 0, ra = 0, rb = 0;
+  bool starts = false, sub = false, masked = false, coef_vec = false, a_same = false, b_same = false;
+  int ai[W] = {}, bi[W] = {};
+  long long coef[W] = {};
+};
+
+// A partial sum: the multiplies of result register `reg` that need the sign flips `flip`.
+template <std::size_t W>
+struct packed_part {
+  std::uint32_t reg = 0;
+  bool first_of_reg = false, flip_any = false;
+  bool flip[W] = {};
+};
+
+template <std::size_t Cols, std::size_t W>
+struct packed_plan {
+  bool ok = true;
+  std::size_t columns = 0, parts = 0, out_regs = 0, a_regs = 0, b_regs = 0;
+  std::size_t lane_cost = 0, scalar_cost = 0, shuffles = 0;  // shuffles: included in lane_cost
+  packed_column<W> cols[Cols == 0 ? 1 : Cols] = {};
+  packed_part<W> part[Cols == 0 ? 1 : Cols] = {};
+};
+
+// The packed plan of nt terms (every term binary) into out_count positions, operands of na and nb
+// positions (slot s of the result, a, b at opos[s], apos[s], bpos[s]), W lanes (see the header
+// comment). The cost counts what packed_emit emits: per operand and result register a load or
+// store; per multiply its new shuffles, the coefficient vector, the mask, the multiply and the add
+// into its partial sum; per partial sum its xor and its add into the register.
+template <std::size_t Cols, std::size_t W, std::size_t Terms>
+[[nodiscard]] constexpr packed_plan<Cols, W> plan_packed(const kernel_term* terms, std::size_t nt, std::size_t out_count,
+                                                        std::size_t na, std::size_t nb, const std::uint32_t* opos,
+                                                        const std::uint32_t* apos, const std::uint32_t* bpos) {
+  constexpr std::size_t C = Terms == 0 ? 1 : Terms;
+  packed_plan<Cols, W> p{};
+  if (nt == 0 || W > max_kernel_lanes || nt > C) p.ok = false;
+  for (std::size_t k = 0; k < nt; ++k)
+    if (terms[k].sa == no_operand || terms[k].sb == no_operand) p.ok = false;
+  if (!p.ok) return p;
+  // the terms at their positions (local arrays: no calls in the loops below)
+  struct positioned_term {
+    std::uint32_t sa, sb, slot;
+    long long coef;
+  };
+  positioned_term t[C];
+  for (std::size_t k = 0; k < nt; ++k)
+    t[k] = {apos[terms[k].sa], bpos[terms[k].sb], opos[terms[k].slot], terms[k].coef};
+  p.out_regs = (out_count + W - 1) / W;
+  p.a_regs = (na + W - 1) / W;
+  p.b_regs = (nb + W - 1) / W;
+  std::size_t cost = p.a_regs + p.b_regs + p.out_regs;
+  bool used[C] = {};
+  bool live[C + W] = {};  // the positions with terms
+  for (std::size_t k = 0; k < nt; ++k) live[t[k].slot] = true;
+  // A shuffle as 4 bits per lane; the shuffles made so far, tagged 2 reg + (0: a, 1: b).
+  std::uint64_t identity = 0;
+  for (std::size_t l = 0; l < W; ++l) identity |= std::uint64_t(l) << (4 * l);
+  std::uint64_t pool_code[2 * C];  // read below `pooled` only
+  std::uint32_t pool_tag[2 * C];
+  std::size_t pooled = 0;
+  for (std::size_t g = 0; g < p.out_regs; ++g) {
+    bool first_of_reg = true;
+    for (std::size_t k0 = 0; k0 < nt; ++k0) {
+      if (used[k0] || t[k0].slot / W != g) continue;
+      // the group (g, ra, rb) of term k0: its lane patterns, one pass over the terms
+      const std::uint32_t ra = t[k0].sa / static_cast<std::uint32_t>(W), rb = t[k0].sb / static_cast<std::uint32_t>(W);
+      // [result lane · W + b's lane, a's lane, or the term's rank in its lane]: the term, −1: none
+      int by_b[W * W], by_a[W * W], by_rank[W * W];
+      for (std::size_t x = 0; x < W * W; ++x) by_b[x] = by_a[x] = by_rank[x] = -1;
+      std::size_t rank[W] = {}, most = 0;  // most: the largest rank, the fewest multiplies possible
+      bool clash_a = false, clash_b = false;
+      for (std::size_t k = k0; k < nt; ++k) {
+        const positioned_term& x = t[k];
+        if (used[k] || x.slot / W != g || x.sa / W != ra || x.sb / W != rb) continue;
+        used[k] = true;  // every way below covers the whole group
+        const std::size_t l = x.slot % W;
+        int& cb = by_b[l * W + x.sb % W];
+        int& ca = by_a[l * W + x.sa % W];
+        clash_b = clash_b || cb >= 0, clash_a = clash_a || ca >= 0;
+        if (cb < 0) cb = static_cast<int>(k);
+        if (ca < 0) ca = static_cast<int>(k);
+        if (rank[l] == W) {  // more than W terms in a lane: not from a blade table
+          p.ok = false;
+          return p;
+        }
+        by_rank[l * W + rank[l]++] = static_cast<int>(k);
+        most = rank[l] > most ? rank[l] : most;
+      }
+      // way 0: broadcasts of b, 1: broadcasts of a, 2: each lane's terms in list order (counted
+      // only where neither broadcast way reaches the fewest multiplies); passes 0-2 count a way's
+      // operations, pass 3 emits the cheapest
+      int best = -1;
+      std::size_t best_cost = 0, best_multiplies = 0;
+      for (int pass = 0; pass < 4; ++pass) {
+        const int way = pass < 3 ? pass : best;
+        if (pass < 3 && (way == 0 ? clash_b : way == 1 ? clash_a : best >= 0 && best_multiplies == most)) continue;
+        std::size_t multiplies = 0;
+        const std::size_t base = pooled;
+        std::size_t way_cost = 0;
+        const int* const by = way == 0 ? by_b : way == 1 ? by_a : by_rank;
+        for (std::size_t m = 0; m < W; ++m) {
+          int term[W];
+          bool any = false;
+          for (std::size_t l = 0; l < W; ++l) {
+            term[l] = by[l * W + m];
+            any = any || term[l] >= 0;
+          }
+          if (!any) continue;
+          ++multiplies;
+          // a lane without a term reads the index the others share (a broadcast stays one), else its own
+          int fa = -2, fb = -2;
+          for (std::size_t l = 0; l < W; ++l)
+            if (term[l] >= 0) {
+              const int xa = static_cast<int>(t[term[l]].sa % W), xb = static_cast<int>(t[term[l]].sb % W);
+              fa = fa == -2 || fa == xa ? xa : -1;
+              fb = fb == -2 || fb == xb ? xb : -1;
+            }
+          int ia[W], ib[W];
+          std::uint64_t code_a = 0, code_b = 0;
+          bool masked = false, unit = true;
+          for (std::size_t l = 0; l < W; ++l) {
+            if (term[l] >= 0) {
+              ia[l] = static_cast<int>(t[term[l]].sa % W), ib[l] = static_cast<int>(t[term[l]].sb % W);
+              unit = unit && (t[term[l]].coef == 1 || t[term[l]].coef == -1);
+            } else {
+              ia[l] = fa >= 0 ? fa : static_cast<int>(l), ib[l] = fb >= 0 ? fb : static_cast<int>(l);
+              masked = masked || live[g * W + l];
+            }
+            code_a |= std::uint64_t(ia[l]) << (4 * l);
+            code_b |= std::uint64_t(ib[l]) << (4 * l);
+          }
+          bool new_a = code_a != identity, new_b = code_b != identity;
+          for (std::size_t q = 0; q < pooled; ++q) {
+            if (pool_code[q] == code_a && pool_tag[q] == 2 * ra) new_a = false;
+            if (pool_code[q] == code_b && pool_tag[q] == 2 * rb + 1) new_b = false;
+          }
+          if (new_a) pool_code[pooled] = code_a, pool_tag[pooled++] = 2 * ra;
+          if (new_b) pool_code[pooled] = code_b, pool_tag[pooled++] = 2 * rb + 1;
+          const std::size_t ops = (new_a ? 1 : 0) + (new_b ? 1 : 0) + (masked ? 1 : 0) + (unit ? 0 : 1) + 1;
+          way_cost += ops;
+          if (pass < 3) continue;
+          // the multiply, and the partial sum that takes its sign flips (none with a coefficient vector)
+          packed_column<W> c{};
+          c.ra = ra, c.rb = rb, c.masked = masked, c.coef_vec = !unit;
+          c.a_same = code_a == identity, c.b_same = code_b == identity;
+          bool flip[W] = {};
+          for (std::size_t l = 0; l < W; ++l) {
+            c.ai[l] = ia[l], c.bi[l] = ib[l];
+            c.coef[l] = term[l] >= 0 ? t[term[l]].coef : 0;
+            flip[l] = unit && c.coef[l] < 0;
+          }
+          std::size_t part = p.parts;
+          bool opposite = false;
+          for (std::size_t k = 0; k < p.parts && part == p.parts; ++k) {
+            if (p.part[k].reg != g) continue;
+            bool same = true, other = true;
+            for (std::size_t l = 0; l < W; ++l)
+              if (term[l] >= 0) same = same && p.part[k].flip[l] == flip[l], other = other && p.part[k].flip[l] != flip[l];
+            if (same || other) part = k, opposite = !same;
+          }
+          c.starts = part == p.parts;
+          if (c.starts) {
+            packed_part<W>& x = p.part[p.parts++];
+            x.reg = static_cast<std::uint32_t>(g);
+            x.first_of_reg = first_of_reg;
+            first_of_reg = false;
+            for (std::size_t l = 0; l < W; ++l) x.flip[l] = flip[l], x.flip_any = x.flip_any || flip[l];
+            cost += (x.flip_any ? 1 : 0) + (x.first_of_reg ? 0 : 1);
+          }
+          c.sub = opposite;
+          c.part = static_cast<std::uint32_t>(part);
+          p.shuffles += (new_a ? 1 : 0) + (new_b ? 1 : 0);
+          cost += ops + (c.starts ? 0 : 1);
+          if (p.columns == Cols) {  // never with Cols = the number of terms
+            p.ok = false;
+            return p;
+          }
+          p.cols[p.columns++] = c;
+        }
+        if (pass < 3) {
+          pooled = base;
+          if (best < 0 || way_cost < best_cost) best = way, best_cost = way_cost, best_multiplies = multiplies;
+        }
+      }
+    }
+  }
+  p.lane_cost = cost;
+  p.scalar_cost = cost_of_terms(terms, nt).total();
+  return p;
+}
+
+// The packed form of a product: term list L (NT terms) with its operands' and its result's slots
+// at the register positions APos::pos, BPos::pos, OPos::pos (types with a constant array `pos`,
+// slot to position: the members' order in memory for a named type, so that a register is one
+// load or store of consecutive members). The width: the smallest of at least 16 bytes that holds
+// the largest of the three, at most the target's lanes (kernel_width).
+template <class T, class L, std::size_t NT, std::size_t NOut, std::size_t NA, std::size_t NB, class APos, class BPos,
+          class OPos>
+struct packed_kernel {
+  static constexpr std::size_t W = kernel_width<T>(NOut > NA ? (NOut > NB ? NOut : NB) : (NA > NB ? NA : NB));
+  // Planned for at most 64 terms (every product of two named types; a dense product's 256 terms
+  // would cost more compile time than its lanes could pay back).
+  static constexpr std::size_t max_packed_terms = 64;
+  static constexpr packed_plan<NT, W> lp = [] {
+    if constexpr (NT <= max_packed_terms)
+      return plan_packed<NT, W, NT>(L::terms, NT, NOut, NA, NB, OPos::pos.data(), APos::pos.data(), BPos::pos.data());
+    else
+      return packed_plan<NT, W>{false};
+  }();
+  // The per-item rule (per_item_lanes_pay, core/lanes.hpp); lane_cost counts the shuffles once.
+  static constexpr bool chosen_per_item =
+      lane_kernel_scalar<T> && lp.ok && per_item_lanes_pay(lp.shuffles, lp.lane_cost - lp.shuffles, lp.scalar_cost);
+  using V = typename vector_of<T, W>::type;
+  using M = typename vector_of<T, W>::mask_type;
+  static constexpr std::size_t out_regs = lp.out_regs, a_regs = lp.a_regs, b_regs = lp.b_regs;
+  // position to slot (no_operand: none)
+  template <class Pos, std::size_t N>
+  static constexpr std::array<std::uint32_t, (N + W - 1) / W * W> slot_at = [] {
+    std::array<std::uint32_t, (N + W - 1) / W * W> r{};
+    for (auto& x : r) x = no_operand;
+    for (std::size_t k = 0; k < N; ++k) r[Pos::pos[k]] = static_cast<std::uint32_t>(k);
+    return r;
+  }();
+};
+
+// Register R of an operand from its positions (SlotAt: position to slot).
+template <class K, const auto& SlotAt, std::size_t R, class P, std::size_t... I>
+RGA_ALWAYS_INLINE typename K::V positioned_register(const P& p, std::index_sequence<I...>) {
+  using V = typename K::V;
+  using T = std::remove_cvref_t<decltype(V{}[0])>;
+  V v{(SlotAt[R * K::W + I] != no_operand ? T(*operand_ptr(p, SlotAt[R * K::W + I])) : T(0))...};
+  keep_register(v);
+  return v;
+}
+template <class K, const auto& SlotAt, class P, std::size_t... R>
+RGA_ALWAYS_INLINE void load_positioned(typename K::V* regs, const P& p, std::index_sequence<R...>) {
+  ((regs[R] = positioned_register<K, SlotAt, R>(p, std::make_index_sequence<K::W>{})), ...);
+}
+
+// Operand a's (B: b's) shuffle of multiply C.
+template <class K, std::size_t C, bool B, std::size_t... I>
+RGA_ALWAYS_INLINE typename K::V packed_operand(const typename K::V* r, const typename K::V& zero, std::index_sequence<I...>) {
+  constexpr packed_column<K::W> c = K::lp.cols[C];
+  constexpr std::uint32_t reg = B ? c.rb : c.ra;
+  if constexpr (B ? c.b_same : c.a_same) {
+    return r[reg];
+  } else {
+    constexpr int idx[] = {(B ? c.bi[I] : c.ai[I])...};
+    if constexpr (one_source_of_wide_doubles<K>(true, idx)) {
+      typename K::V y = r[reg];
+      keep_register(y);  // a second source the compiler cannot see is the first (see lanes.hpp)
+      typename K::V x = __builtin_shufflevector(r[reg], y, (idx[I] + (I % 2 == 1 ? static_cast<int>(K::W) : 0))...);
+      keep_shuffle(x);
+      return x;
+    } else {
+      typename K::V x = __builtin_shufflevector(r[reg], zero, idx[I]...);
+      keep_shuffle(x);
+      return x;
+    }
+  }
+}
+
+// Multiply C into its partial sum.
+template <class K, std::size_t C, std::size_t... I>
+RGA_ALWAYS_INLINE void packed_column_emit(typename K::V* part, const typename K::V* a, const typename K::V* b,
+                                          const typename K::V& zero, std::index_sequence<I...> lanes) {
+  using V = typename K::V;
+  using M = typename K::M;
+  using T = std::remove_cvref_t<decltype(zero[0])>;
+  constexpr packed_column<K::W> c = K::lp.cols[C];
+  V x = packed_operand<K, C, false>(a, zero, lanes);
+  if constexpr (c.coef_vec) x = x * V{T(c.coef[I])...};
+  V prod = x * packed_operand<K, C, true>(b, zero, lanes);
+  if constexpr (c.masked) prod = (V)((M)prod & M{(c.coef[I] == 0 ? 0 : -1)...});
+  if constexpr (c.starts)
+    part[c.part] = prod;
+  else if constexpr (c.sub)
+    part[c.part] = part[c.part] - prod;
+  else
+    part[c.part] = part[c.part] + prod;
+}
+template <class K, std::size_t... C>
+RGA_ALWAYS_INLINE void packed_columns(typename K::V* part, const typename K::V* a, const typename K::V* b,
+                                      std::index_sequence<C...>) {
+  const typename K::V zero{};
+  (packed_column_emit<K, C>(part, a, b, zero, std::make_index_sequence<K::W>{}), ...);
+}
+
+// Partial sum P into its result register: its sign flips (an xor), then the add.
+template <class K, std::size_t P, std::size_t... I>
+RGA_ALWAYS_INLINE void combine_part(typename K::V* acc, const typename K::V* part, std::index_sequence<I...>) {
+  using V = typename K::V;
+  using M = typename K::M;
+  using S = std::remove_cvref_t<decltype(M{}[0])>;
+  constexpr packed_part<K::W> x = K::lp.part[P];
+  constexpr S sign_bit = S(std::make_unsigned_t<S>(1) << (8 * sizeof(S) - 1));
+  V v = part[P];
+  if constexpr (x.flip_any) v = (V)((M)v ^ M{(x.flip[I] ? sign_bit : S(0))...});
+  if constexpr (x.first_of_reg)
+    acc[x.reg] = v;
+  else
+    acc[x.reg] = acc[x.reg] + v;
+}
+template <class K, std::size_t... P>
+RGA_ALWAYS_INLINE void combine_parts(typename K::V* acc, const typename K::V* part, std::index_sequence<P...>) {
+  (combine_part<K, P>(acc, part, std::make_index_sequence<K::W>{}), ...);
+}
+
+// The packed back end: K's kernel from operands a and b (slot_pointers, or pointers to
+// contiguous scalars) into the NOut scalars at dst in position order (for a named result type
+// whose positions are its memory order, dst is the object itself and each register one store).
+template <class K, class APos, class BPos, std::size_t NOut, std::size_t NA, std::size_t NB, class A, class B>
+RGA_ALWAYS_INLINE void packed_emit(void* dst, const A& a, const B& b) {
+  using V = typename K::V;
+  V ra[K::a_regs], rb[K::b_regs], acc[K::out_regs], part[K::lp.parts];
+  load_positioned<K, K::template slot_at<APos, NA>>(ra, a, std::make_index_sequence<K::a_regs>{});
+  load_positioned<K, K::template slot_at<BPos, NB>>(rb, b, std::make_index_sequence<K::b_regs>{});
+  packed_columns<K>(part, ra, rb, std::make_index_sequence<K::lp.columns>{});
+  combine_parts<K>(acc, part, std::make_index_sequence<K::lp.parts>{});
+  __builtin_memcpy(dst, static_cast<const void*>(acc), NOut * sizeof(acc[0][0]));
+}
+
+// packed_emit's arithmetic in scalar code, for constant evaluation (and any caller that wants the
+// packed kernel's values without vectors): per lane the same multiplies, masks to +0, sign flips
+// (negations: exact, as the xor) and sums, in the same order, so the same bits. Into out[0 ..
+// NOut) in position order. Loops over the plan, not a pack: nothing per term is instantiated.
+template <class K, class APos, class BPos, std::size_t NOut, std::size_t NA, std::size_t NB, class T, class A, class B>
+constexpr void packed_eval(T* out, const A& a, const B& b) {
+  constexpr std::size_t W = K::W;
+  constexpr auto& at_a = K::template slot_at<APos, NA>;
+  constexpr auto& at_b = K::template slot_at<BPos, NB>;
+  T ra[K::a_regs * W] = {}, rb[K::b_regs * W] = {}, part[K::lp.parts * W] = {}, acc[K::out_regs * W] = {};
+  for (std::size_t q = 0; q < K::a_regs * W; ++q)
+    if (at_a[q] != no_operand) ra[q] = T(*operand_ptr(a, at_a[q]));
+  for (std::size_t q = 0; q < K::b_regs * W; ++q)
+    if (at_b[q] != no_operand) rb[q] = T(*operand_ptr(b, at_b[q]));
+  for (std::size_t m = 0; m < K::lp.columns; ++m) {
+    const packed_column<W>& c = K::lp.cols[m];
+    for (std::size_t l = 0; l < W; ++l) {
+      T v = T(0);  // a masked lane (or a dead one, never stored)
+      if (c.coef[l] != 0) {
+        T x = ra[c.ra * W + static_cast<std::size_t>(c.ai[l])];
+        if (c.coef_vec) x = T(x * T(c.coef[l]));
+        v = T(x * rb[c.rb * W + static_cast<std::size_t>(c.bi[l])]);
+      }
+      T& s = part[c.part * W + l];
+      s = c.starts ? v : c.sub ? T(s - v) : T(s + v);
+    }
+  }
+  for (std::size_t k = 0; k < K::lp.parts; ++k) {
+    const packed_part<W>& x = K::lp.part[k];
+    for (std::size_t l = 0; l < W; ++l) {
+      const T v = x.flip[l] ? T(-part[k * W + l]) : part[k * W + l];
+      T& s = acc[x.reg * W + l];
+      s = x.first_of_reg ? v : T(s + v);
+    }
+  }
+  for (std::size_t q = 0; q < NOut; ++q) out[q] = acc[q];
+}
+
+}  // namespace detail::lanes
+
+RGA_END_NAMESPACE
