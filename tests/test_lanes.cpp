@@ -5,8 +5,8 @@
 // operations in the same order as the scalar kernel, and a sign or a coefficient 2 is an exact
 // product, so the results are bit for bit the same; where a compiler contracts (Clang's default)
 // they agree to a few ulps. Also: inf and NaN stay in their own slots (padding lanes read zeros or
-// are masked), constant evaluation takes the scalar path, and the column batch gives the same bits
-// wherever its arrays start. Built twice: for the default target (16-byte lanes: float only) and
+// are masked), constant evaluation takes the scalar path (for the packed products: their plan in
+// scalar code, the lanes' bits), and the column batch gives the same bits wherever its arrays start. Built twice: for the default target (16-byte lanes: float only) and
 // with -march=native (test_lanes_native: 64-byte lanes on AVX-512, and double).
 #define RGA_THROW_ON_PRECONDITION
 #include <catch2/catch.hpp>

@@ -111,9 +111,9 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
       if (used[k0] || t[k0].slot / W != g) continue;
       // the group (g, ra, rb) of term k0: its lane patterns, one pass over the terms
       const std::uint32_t ra = t[k0].sa / static_cast<std::uint32_t>(W), rb = t[k0].sb / static_cast<std::uint32_t>(W);
-      // [result lane · W + b's lane, a's lane, or the term's rank in its lane]: the term, −1: none
-      int by_b[W * W], by_a[W * W], by_rank[W * W];
-      for (std::size_t x = 0; x < W * W; ++x) by_b[x] = by_a[x] = by_rank[x] = -1;
+      // [result lane · W + b's lane, a's lane, or the term's rank in its lane]: the term + 1, 0: none
+      // (zero-filled: one step of the evaluator, where filling with −1 is one per element)
+      int by_b[W * W] = {}, by_a[W * W] = {}, by_rank[W * W] = {};
       std::size_t rank[W] = {}, most = 0;  // most: the largest rank, the fewest multiplies possible
       bool clash_a = false, clash_b = false;
       for (std::size_t k = k0; k < nt; ++k) {
@@ -123,14 +123,14 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
         const std::size_t l = x.slot % W;
         int& cb = by_b[l * W + x.sb % W];
         int& ca = by_a[l * W + x.sa % W];
-        clash_b = clash_b || cb >= 0, clash_a = clash_a || ca >= 0;
-        if (cb < 0) cb = static_cast<int>(k);
-        if (ca < 0) ca = static_cast<int>(k);
+        clash_b = clash_b || cb > 0, clash_a = clash_a || ca > 0;
+        if (cb == 0) cb = static_cast<int>(k) + 1;
+        if (ca == 0) ca = static_cast<int>(k) + 1;
         if (rank[l] == W) {  // more than W terms in a lane: not from a blade table
           p.ok = false;
           return p;
         }
-        by_rank[l * W + rank[l]++] = static_cast<int>(k);
+        by_rank[l * W + rank[l]++] = static_cast<int>(k) + 1;
         most = rank[l] > most ? rank[l] : most;
       }
       // way 0: broadcasts of b, 1: broadcasts of a, 2: each lane's terms in list order (counted
@@ -149,7 +149,7 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
           int term[W];
           bool any = false;
           for (std::size_t l = 0; l < W; ++l) {
-            term[l] = by[l * W + m];
+            term[l] = by[l * W + m] - 1;
             any = any || term[l] >= 0;
           }
           if (!any) continue;
