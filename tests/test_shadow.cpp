@@ -190,6 +190,40 @@ TEST_CASE("shadow<float>: working values are the float program's, references the
   CHECK(without_divergence >= 20);
 }
 
+// The products that float runs on packed lanes (core/packed_kernel.hpp, the motor products with
+// SSE2): a product of shadows computes its working parts by float's own product of the working
+// parts (the split_scalar hook), so they are the float products bit for bit, and its references
+// the cpp_bin_float_50 products; also with one float operand.
+TEST_CASE("shadow<float> products: working parts are float's products, on lanes or not", "[shadow]") {
+  std::mt19937 g(29);
+  std::uniform_real_distribution<float> d(-2, 2);
+  const auto same = [](float x, float y) { return std::bit_cast<std::uint32_t>(x) == std::bit_cast<std::uint32_t>(y); };
+  for (int trial = 0; trial < 100; ++trial) {
+    float a[8], b[8];
+    for (auto& x : a) x = d(g);
+    for (auto& x : b) x = d(g);
+    const motor<float> fa(a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7]), fb(b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7]);
+    const motor<S> sa(a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7]), sb(b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7]);
+    const motor<H> ha(a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7]), hb(b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7]);
+    const motor<float> f1(rga::geometric_antiproduct(fa, fb)), f2(rga::geometric_product(fa, fb));
+    const motor<S> s1(rga::geometric_antiproduct(sa, sb)), s2(rga::geometric_product(sa, sb)), s3(rga::geometric_antiproduct(sa, fb));
+    const motor<H> h1(rga::geometric_antiproduct(ha, hb)), h2(rga::geometric_product(ha, hb));
+    const float w1[] = {f1.vx, f1.vy, f1.vz, f1.vw, f1.mx, f1.my, f1.mz, f1.mw}, w2[] = {f2.vx, f2.vy, f2.vz, f2.vw, f2.mx, f2.my, f2.mz, f2.mw};
+    const S g1[] = {s1.vx, s1.vy, s1.vz, s1.vw, s1.mx, s1.my, s1.mz, s1.mw}, g2[] = {s2.vx, s2.vy, s2.vz, s2.vw, s2.mx, s2.my, s2.mz, s2.mw},
+            g3[] = {s3.vx, s3.vy, s3.vz, s3.vw, s3.mx, s3.my, s3.mz, s3.mw};
+    const H r1[] = {h1.vx, h1.vy, h1.vz, h1.vw, h1.mx, h1.my, h1.mz, h1.mw}, r2[] = {h2.vx, h2.vy, h2.vz, h2.vw, h2.mx, h2.my, h2.mz, h2.mw};
+    for (int k = 0; k < 8; ++k) {
+      INFO("trial " << trial << ", coefficient " << k);
+      CHECK(same(g1[k].working(), w1[k]));
+      CHECK(same(g2[k].working(), w2[k]));
+      CHECK(same(g3[k].working(), w1[k]));
+      CHECK(g1[k].reference() == r1[k]);
+      CHECK(g2[k].reference() == r2[k]);
+      CHECK(g3[k].reference() == r1[k]);
+    }
+  }
+}
+
 TEST_CASE("shadow<double> against double and cpp_bin_float_50, bit for bit", "[shadow]") {
   std::mt19937 gen(19);
   int without_divergence = 0;
