@@ -228,8 +228,10 @@ TEST_CASE("rga/rigid3.hpp stays lean") {
     CHECK(h.find("batch") == std::string::npos);
     CHECK(h != "rigid3/matrix.hpp");
     const std::string text = read(root / h);
+    // <string_view> and <exception>: 0.18 and 0.01 G g++ instructions of the small TU's 1.7
+    // (names are rga::name_view, core/name.hpp; std::exception comes with <new>).
     for (const char* heavy : {"<tuple>", "<string>", "<vector>", "<ostream>", "<iostream>", "<sstream>", "<span>",
-                              "<ranges>", "<functional>", "<stdexcept>"})
+                              "<ranges>", "<functional>", "<stdexcept>", "<string_view>", "<exception>"})
       CHECK(text.find(std::string("#include ") + heavy) == std::string::npos);
   }
 }

@@ -132,8 +132,8 @@ TEST_CASE("a declared type: direction", "[reflect]") {
   STATIC_REQUIRE(named_type<direction<double>>);
   STATIC_REQUIRE(std::is_same_v<D::algebra_type, rigid3>);
   STATIC_REQUIRE(std::is_same_v<scalar_of<direction<float>>, float>);
-  CHECK(D::names == std::array<std::string_view, 3>{"x", "y", "z"});
-  CHECK(D::blades == std::array<std::string_view, 3>{"e1", "e2", "e3"});
+  CHECK(D::names == std::array<name_view, 3>{"x", "y", "z"});
+  CHECK(D::blades == std::array<name_view, 3>{"e1", "e2", "e3"});
   CHECK(indices<direction<double>>() == std::vector<std::size_t>{1, 2, 3});
 
   const direction<double> zero{};
@@ -162,7 +162,7 @@ TEST_CASE("a declared type: rotor, a registered result type", "[reflect]") {
   using namespace rga;
   using user::rotor;
   CHECK(indices<rotor<double>>() == std::vector<std::size_t>{5, 6, 7, 15});
-  CHECK(named_description<rotor<double>>::names == std::array<std::string_view, 4>{"vx", "vy", "vz", "w"});
+  CHECK(named_description<rotor<double>>::names == std::array<name_view, 4>{"vx", "vy", "vz", "w"});
 
   // e43 + e1234 is the rotation by 90 degrees about the z axis (unnormalized); its square is the
   // rotation by 180 degrees: (e43 + e1234) * (e43 + e1234) = e43 * e43 + 2 e43 + e1234 = 2 e43.

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstddef>
+#include <string>
 #include <string_view>
 #include <type_traits>
 
@@ -52,12 +53,34 @@ static_assert(!named_type<multivector<double>> && !named_type<double>);
 static_assert(value<Vec4> && value<direction<float>>);
 static_assert(std::is_same_v<scalar_of<Vec4>, float>);
 static_assert(std::is_same_v<algebra_of<direction<int>>, rigid3>);
+// The descriptions hold rga::name_view (core/name.hpp: <string_view> stays off the lean path),
+// compared by characters with literals and string_views, and read as std::string_view.
+static_assert(std::is_same_v<decltype(named_description<motor<double>>::names), const std::array<name_view, 8>>);
+static_assert(std::is_same_v<decltype(named_description<Vec4>::blades), const std::array<name_view, 4>>);
 static_assert(named_description<motor<double>>::names ==
-              std::array<std::string_view, 8>{"vx", "vy", "vz", "vw", "mx", "my", "mz", "mw"});
+              std::array<name_view, 8>{"vx", "vy", "vz", "vw", "mx", "my", "mz", "mw"});
 static_assert(named_description<motor<double>>::blades ==
-              std::array<std::string_view, 8>{"e41", "e42", "e43", "e1234", "e23", "e31", "e12", "1"});
-static_assert(named_description<Vec4>::names == std::array<std::string_view, 4>{"x", "y", "z", "w"});
-static_assert(named_description<rotor<float>>::blades == std::array<std::string_view, 4>{"e41", "e42", "e43", "e1234"});
+              std::array<name_view, 8>{"e41", "e42", "e43", "e1234", "e23", "e31", "e12", "1"});
+static_assert(named_description<Vec4>::names == std::array<name_view, 4>{"x", "y", "z", "w"});
+static_assert(named_description<rotor<float>>::blades == std::array<name_view, 4>{"e41", "e42", "e43", "e1234"});
+static_assert(named_description<motor<double>>::names != std::array<name_view, 8>{"vx", "vy", "vz", "vw", "mx", "my", "mz", "m"});
+
+// ---- names -------------------------------------------------------------------------------------
+static_assert(std::is_same_v<decltype(blade_name<rigid3>(5)), name_view>);
+static_assert(blade_name<rigid3>(5) == "e41" && "e41" == blade_name<rigid3>(5));
+static_assert(blade_name<rigid3>(5) != "e4" && blade_name<rigid3>(5) != "e42" && blade_name<rigid3>(5) != "e413");
+static_assert(blade_name<rigid3>(0) == "1" && blade_name<rigid3>(15) == "e1234");
+static_assert(blade_name<rigid3>(5).size() == 3 && blade_name<rigid3>(5)[1] == '4' && !blade_name<rigid3>(5).empty());
+static_assert(name_view().empty() && name_view() == "" && name_view("e1", 1) == "e");
+constexpr std::string_view e41_view = blade_name<rigid3>(5);  // converts to std::string_view
+static_assert(e41_view == "e41" && e41_view.size() == 3);
+static_assert(blade_name<rigid3>(5) == e41_view && e41_view == blade_name<rigid3>(5));
+static_assert(blade_name<rigid3>(6) != e41_view && e41_view != blade_name<rigid3>(6));
+static_assert(blade_index<rigid3>(e41_view) == 5 && blade_index<rigid3>(std::string_view("e12")) == 10);
+static_assert(blade_index<rigid3>("e14") == -1 && blade_index<rigid3>("e5") == -1);
+static_assert(std::is_convertible_v<name_view, std::string_view> && std::is_convertible_v<std::string_view, name_view>);
+static_assert(!std::is_convertible_v<name_view, std::string> && std::is_constructible_v<std::string, name_view>);
+static_assert(!std::is_convertible_v<name_view, bool> && !std::is_convertible_v<name_view, const char*>);
 
 // ---- result types ------------------------------------------------------------------------------
 template <class T>

@@ -6,13 +6,13 @@
 #pragma once
 
 #include "config.hpp"
+#include "name.hpp"
 
 #include <array>
 #include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <concepts>
-#include <string_view>
 
 RGA_BEGIN_NAMESPACE
 
@@ -30,7 +30,7 @@ struct blade_info {
   int sign = 1;                    // named blade = sign * canonical (ascending) blade
   std::array<char, max_name> name{};  // "1", "e41", ... (NUL-terminated)
 
-  [[nodiscard]] constexpr std::string_view view() const {
+  [[nodiscard]] constexpr name_view view() const {
     std::size_t n = 0;
     while (n < max_name && name[n] != '\0') ++n;
     return {name.data(), n};
@@ -43,8 +43,8 @@ inline void invalid_basis_name() {}
 [[nodiscard]] constexpr int grade_of(std::uint32_t mask) { return std::popcount(mask); }
 
 // Parses "1" or "e<digits>" into a blade of an n-dimensional algebra. (Reads the characters
-// through a pointer: in g++'s constant evaluator each string_view member call is a call.)
-[[nodiscard]] constexpr blade_info parse_blade(std::string_view name, std::size_t n) {
+// through a pointer: in g++'s constant evaluator each member call is a call.)
+[[nodiscard]] constexpr blade_info parse_blade(name_view name, std::size_t n) {
   const char* const s = name.data();
   const std::size_t size = name.size();
   blade_info b;
@@ -73,7 +73,7 @@ struct basis_table {
 };
 
 template <std::size_t N>
-[[nodiscard]] constexpr basis_table<N> make_basis(const std::array<std::string_view, (std::size_t{1} << N)>& names) {
+[[nodiscard]] constexpr basis_table<N> make_basis(const std::array<name_view, (std::size_t{1} << N)>& names) {
   basis_table<N> t;
   std::array<bool, basis_table<N>::size> seen{};
   for (std::size_t i = 0; i < names.size(); ++i) {
@@ -156,7 +156,7 @@ inline constexpr shape_t full_shape = blade_count<A> == 64 ? ~shape_t{0} : (shap
 // vectors and looked up by mask (one comparison of names, not one per basis blade: named types
 // look up every member this way at compile time).
 template <algebra_descriptor A>
-[[nodiscard]] constexpr int blade_index(std::string_view name) {
+[[nodiscard]] constexpr int blade_index(name_view name) {
   const char* const s = name.data();  // plain reads, as in parse_blade
   const std::size_t n = name.size();
   std::uint32_t mask = 0;
@@ -178,7 +178,7 @@ template <algebra_descriptor A>
 
 // The name of A's basis blade `index` ("1", "e1", "e41", ..., in A's spelling).
 template <algebra_descriptor A>
-[[nodiscard]] constexpr std::string_view blade_name(std::size_t index) {
+[[nodiscard]] constexpr name_view blade_name(std::size_t index) {
   return A::basis.blades[index].view();
 }
 

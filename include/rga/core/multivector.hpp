@@ -27,7 +27,7 @@ namespace detail {
 // compilers spell a pack of chars in their diagnostics, so a report type can name blades.
 template <template <char...> class Report, class F>
 [[nodiscard]] constexpr auto spell(F) {
-  constexpr std::string_view v = F{}();
+  constexpr name_view v = F{}();
   return [&]<std::size_t... I>(std::index_sequence<I...>) { return Report<v[I]...>{}; }(
       std::make_index_sequence<v.size()>{});
 }

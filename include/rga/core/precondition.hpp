@@ -8,7 +8,7 @@
 #include "config.hpp"
 
 #include <cassert>
-#include <exception>
+#include <new>  // std::exception, the base of std::bad_alloc (<exception> adds exception_ptr and typeinfo)
 
 RGA_BEGIN_NAMESPACE
 

@@ -15,7 +15,6 @@
 
 #include <array>
 #include <cstddef>
-#include <string_view>
 #include <type_traits>
 
 #include "../core/multivector.hpp"
@@ -329,9 +328,9 @@ RGA_END_NAMESPACE
 #define RGA_DETAIL_DESCRIPTION(Self, Alg, T, ...)                                                             \
   using algebra_type = Alg;                                                                                   \
   using scalar_type = T;                                                                                      \
-  static constexpr std::array<std::string_view, RGA_DETAIL_COUNT(__VA_ARGS__)> names{                         \
+  static constexpr std::array<::rga::name_view, RGA_DETAIL_COUNT(__VA_ARGS__)> names{                         \
       RGA_DETAIL_FOR_EACH(RGA_DETAIL_NAME, ~, RGA_DETAIL_COMMA, __VA_ARGS__)};                                \
-  static constexpr std::array<std::string_view, RGA_DETAIL_COUNT(__VA_ARGS__)> blades{                        \
+  static constexpr std::array<::rga::name_view, RGA_DETAIL_COUNT(__VA_ARGS__)> blades{                        \
       RGA_DETAIL_FOR_EACH(RGA_DETAIL_BLADE, ~, RGA_DETAIL_COMMA, __VA_ARGS__)};                               \
   static constexpr std::array<scalar_type Self::*, RGA_DETAIL_COUNT(__VA_ARGS__)> members() {                  \
     return {RGA_DETAIL_FOR_EACH(RGA_DETAIL_POINTER, Self, RGA_DETAIL_COMMA, __VA_ARGS__)};                    \
@@ -366,9 +365,9 @@ RGA_END_NAMESPACE
   struct rga::Template<Type> {                                                                                \
     using algebra_type = Alg;                                                                                 \
     using scalar_type = RGA_DETAIL_FIRST_SCALAR(Type, first);                                                 \
-    static constexpr std::array<std::string_view, RGA_DETAIL_COUNT(first __VA_OPT__(, ) __VA_ARGS__)> names{  \
+    static constexpr std::array<::rga::name_view, RGA_DETAIL_COUNT(first __VA_OPT__(, ) __VA_ARGS__)> names{  \
         RGA_DETAIL_FOR_EACH(RGA_DETAIL_NAME, ~, RGA_DETAIL_COMMA, first __VA_OPT__(, ) __VA_ARGS__)};         \
-    static constexpr std::array<std::string_view, RGA_DETAIL_COUNT(first __VA_OPT__(, ) __VA_ARGS__)> blades{ \
+    static constexpr std::array<::rga::name_view, RGA_DETAIL_COUNT(first __VA_OPT__(, ) __VA_ARGS__)> blades{ \
         RGA_DETAIL_FOR_EACH(RGA_DETAIL_BLADE, ~, RGA_DETAIL_COMMA, first __VA_OPT__(, ) __VA_ARGS__)};        \
     [[nodiscard]] static constexpr auto accessors() {                                                                       \
       return ::rga::detail::make_accessor_list(RGA_DETAIL_FOR_EACH(RGA_DETAIL_ACCESSOR, ~, RGA_DETAIL_COMMA, first __VA_OPT__(, ) __VA_ARGS__)); \

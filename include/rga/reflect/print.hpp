@@ -110,6 +110,13 @@ std::basic_ostream<char, Traits>& operator<<(std::basic_ostream<char, Traits>& o
   return os;
 }
 
+// A name (blade_name, a named type's member or blade) prints as its characters, as a
+// std::string_view would (the field width applies).
+template <class Traits>
+std::basic_ostream<char, Traits>& operator<<(std::basic_ostream<char, Traits>& os, name_view n) {
+  return os << std::basic_string_view<char, Traits>(n.data(), n.size());
+}
+
 // An expression prints as the value it evaluates to.
 template <class Traits, expression E>
 std::basic_ostream<char, Traits>& operator<<(std::basic_ostream<char, Traits>& os, const E& e) {
