@@ -88,36 +88,63 @@ struct unknown_blade_name_in_named_type {
   static constexpr bool value = false;
 };
 
+// Everything from one pass over the members of a named type: the blade of each member (-1 for
+// a name the algebra lacks), the first such member, the shape, and the member of each storage
+// slot. One function per algebra and member count, not per type (a lambda in named_layout made
+// each named type, and each of its scalars, instantiate its own: 0.01 G instructions of g++ per
+// type, docs/compile_time.md).
+template <std::size_t N>
+struct member_layout {
+  std::array<int, N> blade_of_member{};
+  int first_unknown = -1;
+  shape_t shape = 0;
+  std::array<std::size_t, N> member_of_slot{};
+};
+template <class Alg, std::size_t N>
+[[nodiscard]] constexpr member_layout<N> make_member_layout(const name_view* blades) {
+  member_layout<N> l{};
+  int* const blade = l.blade_of_member.data();
+  std::size_t* const member = l.member_of_slot.data();
+  for (std::size_t k = 0; k < N; ++k) {
+    blade[k] = blade_index<Alg>(blades[k]);
+    if (blade[k] < 0) {
+      if (l.first_unknown < 0) l.first_unknown = static_cast<int>(k);
+    } else {
+      l.shape |= shape_t{1} << blade[k];
+    }
+  }
+  // Storage slot (basis order) -> member (declaration order).
+  for (std::size_t k = 0; k < N; ++k)
+    if (blade[k] >= 0) member[slot_of(l.shape, static_cast<std::size_t>(blade[k]))] = k;
+  return l;
+}
+
+// The shape a named type's description declares (RGA_RESULT_TYPE's key), without the checks
+// of named_layout.
+template <class S>
+inline constexpr shape_t described_shape =
+    make_member_layout<typename named_description<S>::algebra_type, named_description<S>::blades.size()>(
+        named_description<S>::blades.data())
+        .shape;
+
+// Every member has the description's scalar type (an accessor returns a reference to it).
+template <class D, class S>
+[[nodiscard]] constexpr bool members_have_scalar() {
+  if constexpr (described_by_accessors<D>)
+    return []<std::size_t... K>(std::index_sequence<K...>) {
+      return (std::is_same_v<decltype(member_ref<D, K>(std::declval<S&>())), typename D::scalar_type&> && ...);
+    }(std::make_index_sequence<D::names.size()>{});
+  else
+    return true;
+}
+
 template <class S>
 struct named_layout {
   using D = named_description<S>;
   using Alg = typename D::algebra_type;
   static constexpr std::size_t n = D::names.size();
 
-  // Everything from one pass over the members: the blade of each member (-1 for a name the
-  // algebra lacks), the first such member, the shape, and the member of each storage slot.
-  struct layout {
-    std::array<int, n> blade_of_member{};
-    int first_unknown = -1;
-    shape_t shape = 0;
-    std::array<std::size_t, n> member_of_slot{};
-  };
-  static constexpr layout data = [] {
-    layout l{};
-    for (std::size_t k = 0; k < n; ++k) {
-      l.blade_of_member[k] = blade_index<Alg>(D::blades[k]);
-      if (l.blade_of_member[k] < 0) {
-        if (l.first_unknown < 0) l.first_unknown = static_cast<int>(k);
-      } else {
-        l.shape |= shape_t{1} << l.blade_of_member[k];
-      }
-    }
-    // Storage slot (basis order) -> member (declaration order).
-    for (std::size_t k = 0; k < n; ++k)
-      if (l.blade_of_member[k] >= 0)
-        l.member_of_slot[slot_of(l.shape, static_cast<std::size_t>(l.blade_of_member[k]))] = k;
-    return l;
-  }();
+  static constexpr member_layout<n> data = make_member_layout<Alg, n>(D::blades.data());
   static constexpr std::array<int, n> blade_of_member = data.blade_of_member;
 
   // The diagnostic machinery is instantiated only for a type that declares an unknown blade.
@@ -147,15 +174,7 @@ struct named_layout {
                 "untouched by translations): write RGA_ADAPT_POINT for a point with w = 1, or RGA_ADAPT_DIRECTION "
                 "for a direction");
 
-  // Every member has the description's scalar type (an accessor returns a reference to it).
-  static constexpr bool scalars_match = [] {
-    if constexpr (described_by_accessors<D>)
-      return []<std::size_t... K>(std::index_sequence<K...>) {
-        return (std::is_same_v<decltype(member_ref<D, K>(std::declval<S&>())), typename D::scalar_type&> && ...);
-      }(std::make_index_sequence<n>{});
-    else
-      return true;
-  }();
+  static constexpr bool scalars_match = members_have_scalar<D, S>();
   static_assert(scalars_match, "rga: every member of an adapted type must have the type of its first member");
 
   // Storage slot (basis order) -> member (declaration order).
@@ -389,6 +408,6 @@ RGA_END_NAMESPACE
 // Makes every computed value of Template's shape a Template<T> (one named type per shape).
 #define RGA_RESULT_TYPE(Alg, Template)                                                                        \
   template <class T>                                                                                          \
-  struct rga::result_type<Alg, T, ::rga::shape_of<Template<int>>> {                                           \
+  struct rga::result_type<Alg, T, ::rga::detail::described_shape<Template<int>>> {                            \
     using type = Template<T>;                                                                                 \
   };
