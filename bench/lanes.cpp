@@ -140,6 +140,47 @@ void reg(const std::string& name, void (*f)(benchmark::State&)) {
 
 float sink;
 
+// The motor product ⟇ by one of its forms (bench rows lanes_motor/packed16, packed32, scalar).
+using motor_plan = rga::detail::binary_plan<rga::rigid3, rga::ops::geometric_antiproduct, rga::shape_of<rga::motor<float>>,
+                                            rga::shape_of<rga::motor<float>>>;
+using motor_pos = rga::detail::memory_positions<rga::motor<float>>;
+template <std::size_t W>
+struct motor_packed {
+  using K = rga::detail::lanes::packed_kernel<float, motor_plan, motor_plan::term_count, 8, 8, 8, motor_pos, motor_pos,
+                                              motor_pos, W>;
+  RGA_ALWAYS_INLINE rga::motor<float> operator()(const rga::motor<float>& a, const rga::motor<float>& b) const {
+    rga::motor<float> r;
+    rga::detail::lanes::packed_emit<K, motor_pos, motor_pos, 8, 8, 8>(static_cast<void*>(&r), rga::detail::slot_pointers(a),
+                                                                     rga::detail::slot_pointers(b));
+    return r;
+  }
+};
+struct motor_scalar {
+  RGA_ALWAYS_INLINE rga::motor<float> operator()(const rga::motor<float>& a, const rga::motor<float>& b) const {
+    std::array<float, 8> r;
+    rga::detail::emit<float, motor_plan>(r.data(), rga::detail::slot_pointers(a), rga::detail::slot_pointers(b),
+                                         std::make_index_sequence<motor_plan::term_count>{});
+    return rga::motor<float>(rga::make_result<rga::rigid3, float, motor_plan::shape>(r));
+  }
+};
+template <class F>
+void register_motor_form(const char* name) {
+  using M = rga::motor<float>;
+  const std::string t = "/float/" + std::to_string(n_items);
+  reg(std::string("lanes_motor/") + name + t, [](benchmark::State& st) {
+    auto& d = the_data();
+    const M *a = items<M>(d.ma), *b = items<M>(d.mb);
+    M* c = items<M>(d.mc);
+    timed(st, [&] {
+      for (std::size_t i = 0; i < n_items; ++i) c[i] = F{}(a[i], b[i]);
+    });
+  });
+  reg(std::string("lanes_motor/") + name + "_large" + t, [](benchmark::State& st) {
+    auto& d = the_data();
+    timed(st, [&] { sink = large(items<M>(d.ma), items<M>(d.mb), items<M>(d.mc), n_items, F{}); });
+  });
+}
+
 template <class U, class H>
 void register_kind(const char* kind, buffer data::*in, buffer data::*out) {
   const std::string g = std::string("lanes_") + kind + "/";
@@ -325,6 +366,11 @@ const bool registered = [] {
       for (std::size_t i = 0; i < n_items; ++i) c[i] = hand_sse::compose(a[i], b[i]);
     });
   });
+  // the forms the motor product may take, whatever the rule picks: the packed kernel in 16-byte
+  // lanes (and in 32-byte ones where the target has them), the scalar kernel
+  register_motor_form<motor_packed<4>>("packed16");
+  if constexpr (rga::detail::lanes::lane_bytes >= 32) register_motor_form<motor_packed<8>>("packed32");
+  register_motor_form<motor_scalar>("scalar");
   return true;
 }();
 
@@ -392,6 +438,13 @@ void lanes_self_check() {
     expect_close<8>("formula (motor product)", &cf.vx, mwant);
     expect_close<8>("SSE baseline (motor product)", &cs.vx, mwant);
     expect_close<8>("rga::geometric_antiproduct (motor product)", &cr.vx, mwant);
+    const rga::motor<float> c16 = motor_packed<4>{}(a, b), cscalar = motor_scalar{}(a, b);
+    expect_close<8>("packed kernel, 16-byte lanes (motor product)", &c16.vx, mwant);
+    expect_close<8>("scalar kernel (motor product)", &cscalar.vx, mwant);
+    if constexpr (rga::detail::lanes::lane_bytes >= 32) {
+      const rga::motor<float> c32 = motor_packed<8>{}(a, b);
+      expect_close<8>("packed kernel, 32-byte lanes (motor product)", &c32.vx, mwant);
+    }
   }
   // the column batch on both alignments
   rga::transform(d.q, rga::point_columns<const float>{std::span<const float>(d.cols[6]->p, 64), std::span<const float>(d.cols[7]->p, 64),

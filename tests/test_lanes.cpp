@@ -380,11 +380,16 @@ void check_packed_motor_product_exact() {
   using K = detail::lanes::packed_kernel<float, Plan, Plan::term_count, Plan::size, 8, 8, P, P, P>;
   STATIC_REQUIRE(K::lp.ok);
   STATIC_REQUIRE(Plan::term_count == 48);
-  // with 16-byte lanes: picked, and the hand-SSE form's count, 12 multiplies and 14 shuffles
-  constexpr bool sse = detail::lanes::lane_bytes == 16;
-  STATIC_REQUIRE((!sse || K::chosen_per_item));
-  STATIC_REQUIRE((!sse || K::lp.columns == 12));
-  STATIC_REQUIRE((!sse || K::lp.shuffles == 14));
+  // in 16-byte lanes on every target (also with AVX-512: packed_kernel's width): picked, and the
+  // hand-SSE form's count, 12 multiplies and 14 shuffles; the signs sorted (plan_packed's way 3)
+  // into two partial sums per result register, one of them all +1 (its all −1 multiply
+  // subtracted): one xor each, 2 (the hand form has 3, the broadcasts alone had 6)
+  STATIC_REQUIRE(K::W == 4);
+  STATIC_REQUIRE(K::chosen_per_item);
+  STATIC_REQUIRE(K::lp.columns == 12);
+  STATIC_REQUIRE(K::lp.shuffles == 14);
+  STATIC_REQUIRE(K::lp.xors == 2);
+  STATIC_REQUIRE(K::lp.parts == 4);
   std::mt19937 g(3);
   std::uniform_int_distribution<int> d(-9, 9);
   for (int trial = 0; trial < 300; ++trial) {
@@ -583,7 +588,7 @@ TEST_CASE("packed products: constant evaluation and run time agree bit for bit",
   using Plan = detail::binary_plan<rigid3, ops::geometric_antiproduct, shape_of<motor<float>>, shape_of<motor<float>>>;
   using P = detail::memory_positions<motor<float>>;
   using K = detail::lanes::packed_kernel<float, Plan, Plan::term_count, Plan::size, 8, 8, P, P, P>;
-  STATIC_REQUIRE((detail::lanes::lane_bytes != 16 || K::chosen_per_item));
+  STATIC_REQUIRE(K::chosen_per_item);
   constexpr motor<float> c = geometric_antiproduct(q, r), d = geometric_product(q, r);
   const motor<float> c_run = geometric_antiproduct(q, r), d_run = geometric_product(q, r);
   const float want[] = {c.vx, c.vy, c.vz, c.vw, c.mx, c.my, c.mz, c.mw, d.vx, d.vy, d.vz, d.vw, d.mx, d.my, d.mz, d.mw};

@@ -21,10 +21,14 @@ namespace detail::lanes {
 // most half as many: there compilers vectorize a loop of scalar kernels across items
 // (bench/lanes.cpp, -O3 -march=native: the motor product 1.66 ns scalar, 2.97 packed in 32-byte
 // lanes; the plane transform 2.2 times its formula), while with SSE2 alone they do not (-O2: the
-// motor product 9.3 ns scalar, 3.4 packed).
-[[nodiscard]] constexpr bool per_item_lanes_pay(std::size_t shuffles, std::size_t others, std::size_t scalar_ops) {
+// motor product 9.3 ns scalar, 3.4 packed). Bytes: the kernel's registers, where it is not the
+// target's widest: a kernel of 16-byte registers takes the first rule on every target (the packed
+// products: with AVX-512 the motor product 2.8 ns per call packed against 5.8 scalar, though 2.5
+// against 1.7 in a plain loop that the compiler vectorizes across items).
+[[nodiscard]] constexpr bool per_item_lanes_pay(std::size_t shuffles, std::size_t others, std::size_t scalar_ops,
+                                                std::size_t bytes = RGA_LANE_BYTES) {
   const std::size_t weighted = 2 * shuffles + others;
-  return RGA_LANE_BYTES == 16 ? weighted < scalar_ops : 2 * weighted <= scalar_ops;
+  return bytes == 16 ? weighted < scalar_ops : 2 * weighted <= scalar_ops;
 }
 
 #if RGA_LANE_BYTES > 0

@@ -64,7 +64,7 @@ template <std::size_t Cols, std::size_t W>
 struct packed_plan {
   bool ok = true;
   std::size_t columns = 0, parts = 0, out_regs = 0, a_regs = 0, b_regs = 0;
-  std::size_t lane_cost = 0, scalar_cost = 0, shuffles = 0;  // shuffles: included in lane_cost
+  std::size_t lane_cost = 0, scalar_cost = 0, shuffles = 0, xors = 0;  // shuffles, xors: included in lane_cost
   packed_column<W> cols[Cols == 0 ? 1 : Cols] = {};
   packed_part<W> part[Cols == 0 ? 1 : Cols] = {};
 };
@@ -105,8 +105,11 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
   std::uint64_t pool_code[2 * C];  // read below `pooled` only
   std::uint32_t pool_tag[2 * C];
   std::size_t pooled = 0;
+  // the partial sums' sign flips as lane bits (p.part[k]'s flips; above p.parts: a way's trial)
+  std::uint32_t part_flips[2 * C];
   for (std::size_t g = 0; g < p.out_regs; ++g) {
     bool first_of_reg = true;
+    const std::size_t reg_part0 = p.parts;  // register g's partial sums start here
     for (std::size_t k0 = 0; k0 < nt; ++k0) {
       if (used[k0] || t[k0].slot / W != g) continue;
       // the group (g, ra, rb) of term k0: its lane patterns, one pass over the terms
@@ -115,6 +118,7 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
       // (zero-filled: one step of the evaluator, where filling with −1 is one per element)
       int by_b[W * W] = {}, by_a[W * W] = {}, by_rank[W * W] = {};
       std::size_t rank[W] = {}, most = 0;  // most: the largest rank, the fewest multiplies possible
+      std::size_t negatives[W] = {};       // per lane: its negative terms
       bool clash_a = false, clash_b = false;
       for (std::size_t k = k0; k < nt; ++k) {
         const positioned_term& x = t[k];
@@ -131,51 +135,73 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
           return p;
         }
         by_rank[l * W + rank[l]++] = static_cast<int>(k) + 1;
+        negatives[l] += x.coef < 0 ? 1 : 0;
         most = rank[l] > most ? rank[l] : most;
       }
+      // Way 3 sorts each lane's terms by sign, the positive ones into the first multiplies and the
+      // negative ones into the last, so that the group's multiplies need few distinct sign flips
+      // (each set of flips other than none or all costs an xor, a partial sum of its own); within a
+      // sign lane l takes b's lanes (a's where b's pattern has two terms in a cell) in the order
+      // l, l + 1, ... (mod W), so that the first multiply reads the operand as it is where the
+      // signs allow (no shuffle).
+      int by_sign[W * W] = {};
+      if (!(clash_a && clash_b)) {
+        const int* const src = clash_b ? by_a : by_b;
+        for (std::size_t l = 0; l < W; ++l) {
+          std::size_t pos = 0, neg = most - negatives[l];
+          for (std::size_t r = 0, j = l; r < W; ++r, j = j + 1 == W ? 0 : j + 1)
+            if (const int k = src[l * W + j]; k > 0) by_sign[l * W + (t[k - 1].coef < 0 ? neg++ : pos++)] = k;
+        }
+      }
       // way 0: broadcasts of b, 1: broadcasts of a, 2: each lane's terms in list order (counted
-      // only where neither broadcast way reaches the fewest multiplies); passes 0-2 count a way's
-      // operations, pass 3 emits the cheapest
+      // only where neither broadcast way reaches the fewest multiplies), 3: sorted by sign (above);
+      // passes 0-3 count a way's operations with the xors its sign flips add, pass 4 emits the cheapest
       int best = -1;
       std::size_t best_cost = 0, best_multiplies = 0;
-      for (int pass = 0; pass < 4; ++pass) {
-        const int way = pass < 3 ? pass : best;
-        if (pass < 3 && (way == 0 ? clash_b : way == 1 ? clash_a : best >= 0 && best_multiplies == most)) continue;
+      for (int pass = 0; pass < 5; ++pass) {
+        const int way = pass < 4 ? pass : best;
+        if (pass < 4 && (way == 0   ? clash_b
+                         : way == 1 ? clash_a
+                         : way == 2 ? best >= 0 && best_multiplies == most
+                                    : clash_a && clash_b))
+          continue;
         std::size_t multiplies = 0;
         const std::size_t base = pooled;
-        std::size_t way_cost = 0;
-        const int* const by = way == 0 ? by_b : way == 1 ? by_a : by_rank;
+        std::size_t way_cost = 0, trial_parts = p.parts;
+        const int* const by = way == 0 ? by_b : way == 1 ? by_a : way == 2 ? by_rank : by_sign;
         for (std::size_t m = 0; m < W; ++m) {
-          int term[W];
-          bool any = false;
-          for (std::size_t l = 0; l < W; ++l) {
-            term[l] = by[l * W + m] - 1;
-            any = any || term[l] >= 0;
-          }
-          if (!any) continue;
-          ++multiplies;
-          // a lane without a term reads the index the others share (a broadcast stays one), else its own
+          // the multiply's terms (lane bits: the lanes with a term, with a negative one); a lane
+          // without a term reads the index the others share (a broadcast stays one), else its own
+          int term[W], ia[W], ib[W];
           int fa = -2, fb = -2;
-          for (std::size_t l = 0; l < W; ++l)
-            if (term[l] >= 0) {
-              const int xa = static_cast<int>(t[term[l]].sa % W), xb = static_cast<int>(t[term[l]].sb % W);
-              fa = fa == -2 || fa == xa ? xa : -1;
-              fb = fb == -2 || fb == xb ? xb : -1;
-            }
-          int ia[W], ib[W];
+          std::uint32_t live_lanes = 0, negative = 0;
           std::uint64_t code_a = 0, code_b = 0;
           bool masked = false, unit = true;
           for (std::size_t l = 0; l < W; ++l) {
-            if (term[l] >= 0) {
-              ia[l] = static_cast<int>(t[term[l]].sa % W), ib[l] = static_cast<int>(t[term[l]].sb % W);
-              unit = unit && (t[term[l]].coef == 1 || t[term[l]].coef == -1);
-            } else {
+            const int k = by[l * W + m] - 1;
+            term[l] = k;
+            if (k < 0) continue;
+            const positioned_term& x = t[k];
+            const int xa = static_cast<int>(x.sa % W), xb = static_cast<int>(x.sb % W);
+            fa = fa == -2 || fa == xa ? xa : -1;
+            fb = fb == -2 || fb == xb ? xb : -1;
+            ia[l] = xa, ib[l] = xb;
+            code_a |= std::uint64_t(xa) << (4 * l);
+            code_b |= std::uint64_t(xb) << (4 * l);
+            live_lanes |= 1u << l;
+            negative |= x.coef < 0 ? 1u << l : 0u;
+            unit = unit && (x.coef == 1 || x.coef == -1);
+          }
+          if (live_lanes == 0) continue;
+          ++multiplies;
+          if (live_lanes + 1 != 1u << W)
+            for (std::size_t l = 0; l < W; ++l) {
+              if (term[l] >= 0) continue;
               ia[l] = fa >= 0 ? fa : static_cast<int>(l), ib[l] = fb >= 0 ? fb : static_cast<int>(l);
               masked = masked || live[g * W + l];
+              code_a |= std::uint64_t(ia[l]) << (4 * l);
+              code_b |= std::uint64_t(ib[l]) << (4 * l);
             }
-            code_a |= std::uint64_t(ia[l]) << (4 * l);
-            code_b |= std::uint64_t(ib[l]) << (4 * l);
-          }
           bool new_a = code_a != identity, new_b = code_b != identity;
           for (std::size_t q = 0; q < pooled; ++q) {
             if (pool_code[q] == code_a && pool_tag[q] == 2 * ra) new_a = false;
@@ -185,25 +211,26 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
           if (new_b) pool_code[pooled] = code_b, pool_tag[pooled++] = 2 * rb + 1;
           const std::size_t ops = (new_a ? 1 : 0) + (new_b ? 1 : 0) + (masked ? 1 : 0) + (unit ? 0 : 1) + 1;
           way_cost += ops;
-          if (pass < 3) continue;
+          // the sign flips (none with a coefficient vector) and the partial sum of register g that
+          // takes them, one with the same or the opposite flips on the lanes with a term, else a new one
+          const std::uint32_t flips = unit ? negative : 0u;
+          std::size_t part = trial_parts;
+          for (std::size_t k = reg_part0; k < trial_parts && part == trial_parts; ++k) {
+            const std::uint32_t d = (flips ^ part_flips[k]) & live_lanes;
+            if (d == 0 || d == live_lanes) part = k;
+          }
+          if (part == trial_parts) part_flips[trial_parts++] = flips;
+          if (pass < 4) {
+            way_cost += part + 1 == trial_parts && flips != 0 ? 1 : 0;
+            continue;
+          }
           // the multiply, and the partial sum that takes its sign flips (none with a coefficient vector)
           packed_column<W> c{};
           c.ra = ra, c.rb = rb, c.masked = masked, c.coef_vec = !unit;
           c.a_same = code_a == identity, c.b_same = code_b == identity;
-          bool flip[W] = {};
           for (std::size_t l = 0; l < W; ++l) {
             c.ai[l] = ia[l], c.bi[l] = ib[l];
             c.coef[l] = term[l] >= 0 ? t[term[l]].coef : 0;
-            flip[l] = unit && c.coef[l] < 0;
-          }
-          std::size_t part = p.parts;
-          bool opposite = false;
-          for (std::size_t k = 0; k < p.parts && part == p.parts; ++k) {
-            if (p.part[k].reg != g) continue;
-            bool same = true, other = true;
-            for (std::size_t l = 0; l < W; ++l)
-              if (term[l] >= 0) same = same && p.part[k].flip[l] == flip[l], other = other && p.part[k].flip[l] != flip[l];
-            if (same || other) part = k, opposite = !same;
           }
           c.starts = part == p.parts;
           if (c.starts) {
@@ -211,10 +238,12 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
             x.reg = static_cast<std::uint32_t>(g);
             x.first_of_reg = first_of_reg;
             first_of_reg = false;
-            for (std::size_t l = 0; l < W; ++l) x.flip[l] = flip[l], x.flip_any = x.flip_any || flip[l];
+            for (std::size_t l = 0; l < W; ++l) x.flip[l] = (flips >> l & 1u) != 0;
+            x.flip_any = flips != 0;
+            p.xors += x.flip_any ? 1 : 0;
             cost += (x.flip_any ? 1 : 0) + (x.first_of_reg ? 0 : 1);
           }
-          c.sub = opposite;
+          c.sub = ((flips ^ part_flips[part]) & live_lanes) != 0;
           c.part = static_cast<std::uint32_t>(part);
           p.shuffles += (new_a ? 1 : 0) + (new_b ? 1 : 0);
           cost += ops + (c.starts ? 0 : 1);
@@ -224,7 +253,7 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
           }
           p.cols[p.columns++] = c;
         }
-        if (pass < 3) {
+        if (pass < 4) {
           pooled = base;
           if (best < 0 || way_cost < best_cost) best = way, best_cost = way_cost, best_multiplies = multiplies;
         }
@@ -239,12 +268,17 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
 // The packed form of a product: term list L (NT terms) with its operands' and its result's slots
 // at the register positions APos::pos, BPos::pos, OPos::pos (types with a constant array `pos`,
 // slot to position: the members' order in memory for a named type, so that a register is one
-// load or store of consecutive members). The width: the smallest of at least 16 bytes that holds
-// the largest of the three, at most the target's lanes (kernel_width).
+// load or store of consecutive members). The width: four lanes (16 bytes of float, also where the
+// target has wider registers), or the smallest width of at least 16 bytes that holds the largest
+// of the three if that is fewer, at most the target's lanes (kernel_width); ForceW: this width
+// instead. Four lanes are the halves of a 3D motor (the hand-SIMD form's registers); eight lanes
+// of float measured slower with AVX-512 (bench/lanes.cpp, rows lanes_motor/packed16 and packed32:
+// 3.4 ns against 2.5 per motor product in a loop, 3.7 against 2.8 per call).
 template <class T, class L, std::size_t NT, std::size_t NOut, std::size_t NA, std::size_t NB, class APos, class BPos,
-          class OPos>
+          class OPos, std::size_t ForceW = 0>
 struct packed_kernel {
-  static constexpr std::size_t W = kernel_width<T>(NOut > NA ? (NOut > NB ? NOut : NB) : (NA > NB ? NA : NB));
+  static constexpr std::size_t largest = NOut > NA ? (NOut > NB ? NOut : NB) : (NA > NB ? NA : NB);
+  static constexpr std::size_t W = ForceW != 0 ? ForceW : kernel_width<T>(largest < 4 ? largest : 4);
   // Planned for at most 64 terms (every product of two named types; a dense product's 256 terms
   // would cost more compile time than its lanes could pay back).
   static constexpr std::size_t max_packed_terms = 64;
@@ -254,9 +288,11 @@ struct packed_kernel {
     else
       return packed_plan<NT, W>{false};
   }();
-  // The per-item rule (per_item_lanes_pay, core/lanes.hpp); lane_cost counts the shuffles once.
+  // The per-item rule (per_item_lanes_pay, core/lanes.hpp) for registers of W lanes; lane_cost
+  // counts the shuffles once.
   static constexpr bool chosen_per_item =
-      lane_kernel_scalar<T> && lp.ok && per_item_lanes_pay(lp.shuffles, lp.lane_cost - lp.shuffles, lp.scalar_cost);
+      lane_kernel_scalar<T> && lp.ok &&
+      per_item_lanes_pay(lp.shuffles, lp.lane_cost - lp.shuffles, lp.scalar_cost, W * sizeof(T));
   using V = typename vector_of<T, W>::type;
   using M = typename vector_of<T, W>::mask_type;
   static constexpr std::size_t out_regs = lp.out_regs, a_regs = lp.a_regs, b_regs = lp.b_regs;
@@ -353,6 +389,11 @@ RGA_ALWAYS_INLINE void combine_parts(typename K::V* acc, const typename K::V* pa
   (combine_part<K, P>(acc, part, std::make_index_sequence<K::W>{}), ...);
 }
 
+template <class V2, class V, std::size_t... I>
+RGA_ALWAYS_INLINE V2 join_registers(const V& lo, const V& hi, std::index_sequence<I...>) {
+  return __builtin_shufflevector(lo, hi, static_cast<int>(I)...);
+}
+
 // The packed back end: K's kernel from operands a and b (slot_pointers, or pointers to
 // contiguous scalars) into the NOut scalars at dst in position order (for a named result type
 // whose positions are its memory order, dst is the object itself and each register one store).
@@ -364,7 +405,16 @@ RGA_ALWAYS_INLINE void packed_emit(void* dst, const A& a, const B& b) {
   load_positioned<K, K::template slot_at<BPos, NB>>(rb, b, std::make_index_sequence<K::b_regs>{});
   packed_columns<K>(part, ra, rb, std::make_index_sequence<K::lp.columns>{});
   combine_parts<K>(acc, part, std::make_index_sequence<K::lp.parts>{});
-  __builtin_memcpy(dst, static_cast<const void*>(acc), NOut * sizeof(acc[0][0]));
+  if constexpr (K::out_regs == 2 && 2 * sizeof(V) <= lane_bytes) {
+    // two registers narrower than the target's: joined into one (one insert) and stored at once,
+    // else the caller's copy of the result reads both stores as one wide load, which store
+    // forwarding does not serve (at -O3 -march=native the motor product in a loop took 2.4 times as long)
+    using V2 = typename vector_of<std::remove_cvref_t<decltype(acc[0][0])>, 2 * K::W>::type;
+    const V2 both = join_registers<V2>(acc[0], acc[1], std::make_index_sequence<2 * K::W>{});
+    __builtin_memcpy(dst, static_cast<const void*>(&both), NOut * sizeof(acc[0][0]));
+  } else {
+    __builtin_memcpy(dst, static_cast<const void*>(acc), NOut * sizeof(acc[0][0]));
+  }
 }
 
 // packed_emit's arithmetic in scalar code, for constant evaluation (and any caller that wants the
