@@ -10,14 +10,19 @@
 // from the result's and b's (and b's from the result's and a's), so each pattern holds at most one
 // term per cell, and the group is covered by at most W multiplies in one of two ways: multiply j
 // broadcasts b's lane j and shuffles a (the lanes of a's slots paired with b's lane j), or the
-// same with the roles of a and b exchanged. The planner takes the one with the fewer operations
-// (new shuffles, masks, coefficient vectors), b's broadcasts on a tie; a pattern with two terms in
-// a cell (a term list not from a blade table) is covered lane by lane instead. A lane whose slot
-// has no term in a multiply is masked to +0. The signs go into partial sums: the multiplies of a
-// result register whose lanes need the same sign flips are added (those needing the opposite
-// flips subtracted) before one xor of the sign bits; a coefficient other than ±1 goes into a
-// coefficient vector on a's shuffle. No search over candidates and no rescan of the terms per
-// multiply: g++'s constant evaluator is slow per step, and this plan is evaluated by every TU
+// same with the roles of a and b exchanged, or with each lane's terms sorted by sign: the positive
+// ones into the first multiplies, the negative ones into the last (within a sign, b's lanes from
+// the lane's own on, so that the first multiply can read b as it is). The planner takes the way
+// with the fewer operations (new shuffles, masks, coefficient vectors, and the xors its sign flips
+// add), the earlier way on a tie; a pattern with two terms in a cell (a term list not from a blade
+// table) is covered lane by lane instead. A lane whose slot has no term in a multiply is masked to
+// +0. The signs go into partial sums: the multiplies of a result register whose lanes need the
+// same sign flips are added (those needing the opposite flips subtracted) before one xor of the
+// sign bits; a coefficient other than ±1 goes into a coefficient vector on a's shuffle. Broadcasts
+// give each multiply of a motor product its own flips (three xors per result register); sorted by
+// sign its multiplies need none or all flips but two that need the same one (one xor), which is
+// the hand-SIMD form's quaternion product. No search over candidates and no rescan of the terms
+// per multiply: g++'s constant evaluator is slow per step, and this plan is evaluated by every TU
 // that composes two motors (docs/compile_time.md).
 //
 // Per slot the terms are summed in the order of the multiplies, not of the term list: another
