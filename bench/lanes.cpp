@@ -232,6 +232,28 @@ struct line_two_stage {
   }
 };
 
+// The two-stage forms with each way of taking the operand in the per-item stage
+// (rigid3/two_stage.hpp's item_stage; the rule picks one per kind and target for transform()).
+using rga::detail::motion::item_stage;
+template <item_stage Memory>
+struct point_two_stage_at {
+  rga::point<float> operator()(const rga::motor<float>& q, const rga::point<float>& p) const {
+    return rga::detail::motion::point_two_stage_lanes<float, Memory>(q, p);
+  }
+};
+template <item_stage Memory>
+struct plane_two_stage_at {
+  rga::plane<float> operator()(const rga::motor<float>& q, const rga::plane<float>& p) const {
+    return rga::detail::motion::plane_two_stage_lanes<float, Memory>(q, p);
+  }
+};
+template <item_stage Memory>
+struct line_two_stage_at {
+  rga::line<float> operator()(const rga::motor<float>& q, const rga::line<float>& p) const {
+    return rga::detail::motion::line_two_stage_lanes<float, Memory>(q, p);
+  }
+};
+
 const bool registered = [] {
   register_kind<rga::point<float>, hand::point<float>>("point", &data::pin, &data::pout);
   register_kind<rga::line<float>, hand::line<float>>("line", &data::lin, &data::lout);
@@ -242,8 +264,32 @@ const bool registered = [] {
   register_form<rga::plane<float>, plane_two_stage>("plane", "two_stage", &data::gin, &data::gout);
   register_form<rga::line<float>, line_formula_lanes>("line", "lane_formula", &data::lin, &data::lout);
   register_form<rga::line<float>, line_two_stage>("line", "two_stage", &data::lin, &data::lout);
+  register_form<rga::point<float>, point_two_stage_at<item_stage::from_register>>("point", "two_stage_reg", &data::pin, &data::pout);
+  register_form<rga::point<float>, point_two_stage_at<item_stage::from_memory>>("point", "two_stage_mem", &data::pin, &data::pout);
+#if defined(__AVX__)
+    register_form<rga::point<float>, point_two_stage_at<item_stage::paired>>("point", "two_stage_pair", &data::pin, &data::pout);
+#endif
+  register_form<rga::plane<float>, plane_two_stage_at<item_stage::from_register>>("plane", "two_stage_reg", &data::gin, &data::gout);
+  register_form<rga::plane<float>, plane_two_stage_at<item_stage::from_memory>>("plane", "two_stage_mem", &data::gin, &data::gout);
+#if defined(__AVX__)
+    register_form<rga::plane<float>, plane_two_stage_at<item_stage::paired>>("plane", "two_stage_pair", &data::gin, &data::gout);
+#endif
+  register_form<rga::line<float>, line_two_stage_at<item_stage::from_register>>("line", "two_stage_reg", &data::lin, &data::lout);
+  register_form<rga::line<float>, line_two_stage_at<item_stage::from_memory>>("line", "two_stage_mem", &data::lin, &data::lout);
+#if defined(__AVX__)
+    register_form<rga::line<float>, line_two_stage_at<item_stage::paired>>("line", "two_stage_pair", &data::lin, &data::lout);
+#endif
   const std::string t = "/float/" + std::to_string(n_items);
   using HP = hand::point<float>;
+  // the floor of every per-item row: the items copied (the loop's loads and stores alone)
+  reg("lanes_point/copy" + t, [](benchmark::State& st) {
+    auto& d = the_data();
+    timed(st, [&] { each(items<rga::point<float>>(d.pin), items<rga::point<float>>(d.pout), n_items, [](const rga::point<float>& x) { return x; }); });
+  });
+  reg("lanes_line/copy" + t, [](benchmark::State& st) {
+    auto& d = the_data();
+    timed(st, [&] { each(items<rga::line<float>>(d.lin), items<rga::line<float>>(d.lout), n_items, [](const rga::line<float>& x) { return x; }); });
+  });
   reg("lanes_point/sse" + t, [](benchmark::State& st) {
     auto& d = the_data();
     const hand::motor<float> q = d.hq;
@@ -381,6 +427,20 @@ void lanes_self_check() {
     expect_close<6>("two-stage (line)", &l2.vx, lwant);
     const rga::point<float> p2 = rga::detail::motion::point_two_stage_lanes(d.q, p);
     expect_close<4>("two-stage (point)", &p2.x, want);
+    const auto each_stage = [&](auto s) {
+      constexpr item_stage S = decltype(s)::value;
+      const rga::point<float> pa = point_two_stage_at<S>{}(d.q, p);
+      const rga::plane<float> ga = plane_two_stage_at<S>{}(d.q, g);
+      const rga::line<float> la = line_two_stage_at<S>{}(d.q, l);
+      expect_close<4>("two-stage item stages (point)", &pa.x, want);
+      expect_close<4>("two-stage item stages (plane)", &ga.x, gwant);
+      expect_close<6>("two-stage item stages (line)", &la.vx, lwant);
+    };
+    each_stage(std::integral_constant<item_stage, item_stage::from_register>{});
+    each_stage(std::integral_constant<item_stage, item_stage::from_memory>{});
+#if defined(__AVX__)
+    each_stage(std::integral_constant<item_stage, item_stage::paired>{});
+#endif
     const rga::motor<float> a = items<rga::motor<float>>(d.ma)[i], b = items<rga::motor<float>>(d.mb)[i];
     const rga::motor<double> cd(rga::geometric_antiproduct(rga::motor<double>(a.vx, a.vy, a.vz, a.vw, a.mx, a.my, a.mz, a.mw),
                                                            rga::motor<double>(b.vx, b.vy, b.vz, b.vw, b.mx, b.my, b.mz, b.mw)));

@@ -460,6 +460,24 @@ void check_lane_formulas() {
       expect_same(qa, qb, 4, "point in two stages on lanes");
       expect_same(ma, mb, 6, "line in two stages on lanes");
       expect_same(ga, gb, 4, "plane in two stages on lanes");
+      // every way of taking the operand in the per-item stage (the rule picks one per kind and
+      // target): the same operations per lane, the same bits
+      const auto each_stage = [&](auto stage) {
+        constexpr item_stage S = decltype(stage)::value;
+        const point<T> ps2 = point_two_stage_lanes<T, S>(q, p);
+        const line<T> ls2 = line_two_stage_lanes<T, S>(q, l);
+        const plane<T> hs2 = plane_two_stage_lanes<T, S>(q, h);
+        const T sa[] = {ps2.x, ps2.y, ps2.z, ps2.w};
+        const T sl[] = {ls2.vx, ls2.vy, ls2.vz, ls2.mx, ls2.my, ls2.mz};
+        const T sh[] = {hs2.x, hs2.y, hs2.z, hs2.w};
+        INFO("item stage " << int(S));
+        expect_same(sa, qb, 4, "point in two stages, each item stage");
+        expect_same(sl, mb, 6, "line in two stages, each item stage");
+        expect_same(sh, gb, 4, "plane in two stages, each item stage");
+      };
+      each_stage(std::integral_constant<item_stage, item_stage::from_register>{});
+      each_stage(std::integral_constant<item_stage, item_stage::from_memory>{});
+      if constexpr (pairs_columns) each_stage(std::integral_constant<item_stage, item_stage::paired>{});
     }
     // and transform() runs the form its rule picks, on lanes where it takes them
     const point<T> pt = transform(q, p);
@@ -513,6 +531,12 @@ TEST_CASE("the per-item transforms on lanes equal the scalar formulas", "[lanes]
   STATIC_REQUIRE(form_of<float, point_lane_cost>() == transform_form::one_stage);
   STATIC_REQUIRE(form_of<float, line_lane_cost>() == transform_form::two_stages);
   STATIC_REQUIRE(form_of<float, plane_lane_cost>() == transform_form::two_stages);
+  // the per-item stage's rule (rigid3/two_stage.hpp): with AVX points and planes broadcast from
+  // memory and lines paired, with SSE2 points and planes from the register and lines from memory
+  STATIC_REQUIRE(item_stage_of<float, point_item_cost>() == (pairs_columns ? item_stage::from_memory : item_stage::from_register));
+  STATIC_REQUIRE(item_stage_of<float, plane_item_cost>() == (pairs_columns ? item_stage::from_memory : item_stage::from_register));
+  STATIC_REQUIRE(item_stage_of<float, line_item_cost>() == (pairs_columns ? item_stage::paired : item_stage::from_memory));
+  STATIC_REQUIRE(item_stage_of<double, line_item_cost>() == item_stage::from_memory);
   STATIC_REQUIRE(lanes_taken<float, float, point_lane_cost>());
   STATIC_REQUIRE(lanes_taken<float, float, line_lane_cost>());
   STATIC_REQUIRE(lanes_taken<float, float, plane_lane_cost>());

@@ -159,10 +159,26 @@ template <class T, class V>
   const columns3<V> r = block_columns(k.g, k.a, k.b);
   return {r.c0, r.c1, r.c2, V((k.vw * k.dm + k.x) - k.mw * k.d) + V{T(0), T(0), T(0), T(1)}};
 }
+// The per-item stages take the operand's coordinates as broadcasts, made by the caller from the
+// operand's register (one shuffle each) or from its members in memory (splat: one load each where
+// the target broadcasts from memory, AVX's vbroadcastss, and no shuffle); both are exact, so the
+// two give the same bits.
+template <class V>
+struct bcast4 {
+  V x, y, z, w;
+};
+template <class V>
+[[nodiscard]] RGA_ALWAYS_INLINE constexpr bcast4<V> bcast_lanes(const V& p) {
+  return {lane_bcast<0>(p), lane_bcast<1>(p), lane_bcast<2>(p), lane_bcast<3>(p)};
+}
+template <class V, class T>
+[[nodiscard]] RGA_ALWAYS_INLINE constexpr V splat(const T& s) {
+  return V{s, s, s, s};
+}
 // Lane 3: (0 x + 0 y) + (0 z + w), that is pw for a finite point with pw ≠ 0 (a zero for pw = 0).
 template <class V>
-[[nodiscard]] RGA_ALWAYS_INLINE constexpr V apply_point_map(const point_map<V>& k, const V& p) {
-  return V(k.c0 * lane_bcast<0>(p) + k.c1 * lane_bcast<1>(p)) + V(k.c2 * lane_bcast<2>(p) + k.c3 * lane_bcast<3>(p));
+[[nodiscard]] RGA_ALWAYS_INLINE constexpr V apply_point_map(const point_map<V>& k, const bcast4<V>& p) {
+  return V(k.c0 * p.x + k.c1 * p.y) + V(k.c2 * p.z + k.c3 * p.w);
 }
 
 // The plane map's columns: R's with u in lane 3.
@@ -171,9 +187,10 @@ template <class T, class V>
   const motor_stage<V> k = motor_stage_of<T>(v, m);
   return block_columns(k.g, k.a, k.b, V((k.mw * k.d + k.x) - k.vw * k.dm));
 }
+// g: the plane's register (its lane 3 kept, the others zeroed); x, y, z its broadcasts.
 template <class V>
-[[nodiscard]] RGA_ALWAYS_INLINE constexpr V apply_plane_map(const columns3<V>& k, const V& g) {
-  return V(k.c0 * lane_bcast<0>(g) + k.c1 * lane_bcast<1>(g)) + V(k.c2 * lane_bcast<2>(g) + w_only(g));
+[[nodiscard]] RGA_ALWAYS_INLINE constexpr V apply_plane_map(const columns3<V>& k, const V& g, const bcast4<V>& b) {
+  return V(k.c0 * b.x + k.c1 * b.y) + V(k.c2 * b.z + w_only(g));
 }
 
 // The line map: R's columns and T's.
@@ -195,12 +212,12 @@ template <class V>
 struct line_lanes {
   V lv, lm;
 };
+// lv, lm: the broadcasts of lv's and lm's coordinates (their w lanes unused).
 template <class V>
-[[nodiscard]] RGA_ALWAYS_INLINE constexpr line_lanes<V> apply_line_map(const line_map<V>& k, const V& lv, const V& lm) {
-  const V x = lane_bcast<0>(lv), y = lane_bcast<1>(lv), z = lane_bcast<2>(lv);
+[[nodiscard]] RGA_ALWAYS_INLINE constexpr line_lanes<V> apply_line_map(const line_map<V>& k, const bcast4<V>& lv, const bcast4<V>& lm) {
+  const V x = lv.x, y = lv.y, z = lv.z;
   const V rv = V(k.r.c0 * x + k.r.c1 * y) + k.r.c2 * z;
-  const V rm = V(V(k.r.c0 * lane_bcast<0>(lm) + k.r.c1 * lane_bcast<1>(lm)) + k.r.c2 * lane_bcast<2>(lm)) +
-               V(V(k.t.c0 * x + k.t.c1 * y) + k.t.c2 * z);
+  const V rm = V(V(k.r.c0 * lm.x + k.r.c1 * lm.y) + k.r.c2 * lm.z) + V(V(k.t.c0 * x + k.t.c1 * y) + k.t.c2 * z);
   return {rv, rm};
 }
 
@@ -216,18 +233,20 @@ template <class T>
 }
 template <class T>
 [[nodiscard]] constexpr point<T> point_two_stage(const motor<T>& q, const point<T>& p) {
-  const quad<T> r = apply_point_map(point_map_of<T>(quad_v(q), quad_m(q)), quad<T>{p.x, p.y, p.z, p.w});
+  const quad<T> r = apply_point_map(point_map_of<T>(quad_v(q), quad_m(q)), bcast_lanes(quad<T>{p.x, p.y, p.z, p.w}));
   return point<T>(r[0], r[1], r[2], r[3]);
 }
 template <class T>
 [[nodiscard]] constexpr plane<T> plane_two_stage(const motor<T>& q, const plane<T>& g) {
-  const quad<T> r = apply_plane_map(plane_map_of<T>(quad_v(q), quad_m(q)), quad<T>{g.x, g.y, g.z, g.w});
+  const quad<T> x{g.x, g.y, g.z, g.w};
+  const quad<T> r = apply_plane_map(plane_map_of<T>(quad_v(q), quad_m(q)), x, bcast_lanes(x));
   return plane<T>(r[0], r[1], r[2], r[3]);
 }
 template <class T>
 [[nodiscard]] constexpr line<T> line_two_stage(const motor<T>& q, const line<T>& l) {
   const line_lanes<quad<T>> r =
-      apply_line_map(line_map_of<T>(quad_v(q), quad_m(q)), quad<T>{l.vx, l.vy, l.vz, l.mx}, quad<T>{l.mx, l.my, l.mz, l.mz});
+      apply_line_map(line_map_of<T>(quad_v(q), quad_m(q)), bcast_lanes(quad<T>{l.vx, l.vy, l.vz, l.mx}),
+                     bcast_lanes(quad<T>{l.mx, l.my, l.mz, l.mz}));
   return line<T>(r.lv[0], r.lv[1], r.lv[2], r.lm[0], r.lm[1], r.lm[2]);
 }
 
@@ -313,29 +332,137 @@ template <class T>
 }
 
 #if RGA_HAVE_LANES
+// How a per-item stage takes its operand, every lane's operations and their order the same
+// (so the same bits; bench/lanes.cpp times each, rows two_stage_reg, _mem, _pair):
+//   from_register: one load, the broadcasts as shuffles of it;
+//   from_memory:   each coordinate broadcast from memory (AVX's vbroadcastss: a load, no
+//                  shuffle; with SSE2 a load and a shuffle), the operand never loaded whole (a
+//                  plane read both ways measured 2.5 times slower in bench/lanes.cpp's large
+//                  function);
+//   paired:        (AVX, float) two columns in one 8-lane register, so that the products of two
+//                  columns that the stage sums first are one multiply: c0 x + c1 y as the two
+//                  halves of [c0 c1] ⊙ [x x x x y y y y], added (one extract, one add).
+enum class item_stage { from_register, from_memory, paired };
+#if defined(__AVX__)
+inline constexpr bool pairs_columns = true, broadcast_loads = true;
+#else
+inline constexpr bool pairs_columns = false, broadcast_loads = false;
+#endif
+// The rule, one for the three kinds: the way whose per-item stage (what a caller's loop runs once
+// the first stage is hoisted) issues the fewest vector operations, shuffles counted twice as in
+// transform_cost (rigid3/lane_formulas.hpp), loads not counted (they issue on the load ports); a
+// broadcast from memory is a shuffle without AVX. Ties go to the register form, then memory.
+// Per stage as written (g++ 12 emits these): broadcasts, other shuffles, other operations.
+//   register: point 4 + 0 / 7, plane 3 + 0 / 7 (w_only's and), line 6 + 2 / 16 (lm assembled);
+//   memory:   point 4 / 7, plane 4 / 7 (gw broadcast for w_only), line 6 / 16;
+//   paired:   point 3 shuffles / 4 (two 8-lane multiplies, two adds), plane 3 / 6, line 1 / 11
+//             (three 8-lane multiplies for R lv and T lv together, broadcasts from memory).
+// So with AVX: points and planes from memory (7 against 15 and 13; measured the same as the
+// register form, bench/lanes.cpp), lines paired (13 against 16 from memory and 32 from the
+// register; measured 0.78 times the time of the memory form in the plain loop, 1.05 times it per
+// call: the pairing of T's and R's columns costs three inserts in the first stage). With SSE2:
+// points and planes from the register (15 = 15 and 13 < 15), lines from memory (28 < 32).
+struct item_stage_cost {
+  std::size_t reg_bcasts, reg_shuffles, reg_other, mem_bcasts, mem_other, pair_shuffles, pair_other;
+  [[nodiscard]] constexpr std::size_t weight(item_stage s) const {
+    switch (s) {
+      case item_stage::from_register:
+        return 2 * (reg_bcasts + reg_shuffles) + reg_other;
+      case item_stage::from_memory:
+        return (broadcast_loads ? 0 : 2 * mem_bcasts) + mem_other;
+      default:
+        return 2 * pair_shuffles + pair_other;
+    }
+  }
+};
+inline constexpr item_stage_cost point_item_cost{4, 0, 7, 4, 7, 3, 4}, plane_item_cost{3, 0, 7, 4, 7, 3, 6},
+    line_item_cost{6, 2, 16, 6, 16, 1, 11};
+template <class T, const item_stage_cost& C>
+[[nodiscard]] consteval item_stage item_stage_of() {
+  item_stage best = item_stage::from_register;
+  if (C.weight(item_stage::from_memory) < C.weight(best)) best = item_stage::from_memory;
+  if (pairs_columns && sizeof(T) == 4 && C.weight(item_stage::paired) < C.weight(best)) best = item_stage::paired;
+  return best;
+}
 template <class T>
+struct lane8 {
+  typedef T type __attribute__((vector_size(8 * sizeof(T))));
+};
+template <class W>
+[[nodiscard]] RGA_ALWAYS_INLINE auto low_half(const W& w) {
+  return __builtin_shufflevector(w, w, 0, 1, 2, 3);
+}
+template <class W>
+[[nodiscard]] RGA_ALWAYS_INLINE auto high_half(const W& w) {
+  return __builtin_shufflevector(w, w, 4, 5, 6, 7);
+}
+template <class V>
+[[nodiscard]] RGA_ALWAYS_INLINE auto paired(const V& a, const V& b) {
+  return __builtin_shufflevector(a, b, 0, 1, 2, 3, 4, 5, 6, 7);
+}
+
+template <class T, item_stage S = item_stage_of<T, point_item_cost>()>
 [[nodiscard]] RGA_ALWAYS_INLINE point<T> point_two_stage_lanes(const motor<T>& q, const point<T>& p) {
   using V = typename lane4<T>::type;
+  const point_map<V> k = point_map_of<T>(load_lanes<V>(q), load_lanes<V, sizeof(V)>(q));
   point<T> out;
-  store_lanes(out, apply_point_map(point_map_of<T>(load_lanes<V>(q), load_lanes<V, sizeof(V)>(q)), load_lanes<V>(p)));
+  if constexpr (S == item_stage::paired) {
+    static_assert(pairs_columns && sizeof(T) == 4);
+    // [c0 c2] ⊙ [x z] + [c1 c3] ⊙ [y w]: the halves c0 x + c1 y and c2 z + c3 w, then their sum
+    const V x = load_lanes<V>(p);
+    const auto s = paired(k.c0, k.c2) * __builtin_shufflevector(x, x, 0, 0, 0, 0, 2, 2, 2, 2) +
+                   paired(k.c1, k.c3) * __builtin_shufflevector(x, x, 1, 1, 1, 1, 3, 3, 3, 3);
+    store_lanes(out, V(low_half(s) + high_half(s)));
+  } else if constexpr (S == item_stage::from_memory) {
+    store_lanes(out, apply_point_map(k, bcast4<V>{splat<V>(p.x), splat<V>(p.y), splat<V>(p.z), splat<V>(p.w)}));
+  } else {
+    store_lanes(out, apply_point_map(k, bcast_lanes(load_lanes<V>(p))));
+  }
   return out;
 }
-template <class T>
+template <class T, item_stage S = item_stage_of<T, plane_item_cost>()>
 [[nodiscard]] RGA_ALWAYS_INLINE plane<T> plane_two_stage_lanes(const motor<T>& q, const plane<T>& g) {
   using V = typename lane4<T>::type;
+  const columns3<V> k = plane_map_of<T>(load_lanes<V>(q), load_lanes<V, sizeof(V)>(q));
   plane<T> out;
-  store_lanes(out, apply_plane_map(plane_map_of<T>(load_lanes<V>(q), load_lanes<V, sizeof(V)>(q)), load_lanes<V>(g)));
+  if constexpr (S == item_stage::paired) {
+    static_assert(pairs_columns && sizeof(T) == 4);
+    // (c0 x + c1 y) as the halves of [c0 c1] ⊙ [x y], + (c2 z + w_only(g))
+    const V x = load_lanes<V>(g);
+    const auto s = paired(k.c0, k.c1) * __builtin_shufflevector(x, x, 0, 0, 0, 0, 1, 1, 1, 1);
+    store_lanes(out, V(V(low_half(s) + high_half(s)) + V(k.c2 * lane_bcast<2>(x) + w_only(x))));
+  } else if constexpr (S == item_stage::from_memory) {
+    store_lanes(out, apply_plane_map(k, splat<V>(g.w), bcast4<V>{splat<V>(g.x), splat<V>(g.y), splat<V>(g.z), V{}}));
+  } else {
+    const V x = load_lanes<V>(g);
+    store_lanes(out, apply_plane_map(k, x, bcast_lanes(x)));
+  }
   return out;
 }
-template <class T>
+template <class T, item_stage S = item_stage_of<T, line_item_cost>()>
 [[nodiscard]] RGA_ALWAYS_INLINE line<T> line_two_stage_lanes(const motor<T>& q, const line<T>& l) {
   using V = typename lane4<T>::type;
   typedef T pair __attribute__((vector_size(2 * sizeof(T))));
-  // the line's loads and stores as line_motor_lanes's (rigid3/lane_formulas.hpp)
-  const V lv = load_lanes<V>(l);                    // vx vy vz mx
-  const pair tail = load_lanes<pair, sizeof(V)>(l);  // my mz
-  const V lm = __builtin_shufflevector(lv, __builtin_shufflevector(tail, tail, 0, 1, 0, 1), 3, 4, 5, 5);
-  const line_lanes<V> r = apply_line_map(line_map_of<T>(load_lanes<V>(q), load_lanes<V, sizeof(V)>(q)), lv, lm);
+  const line_map<V> k = line_map_of<T>(load_lanes<V>(q), load_lanes<V, sizeof(V)>(q));
+  line_lanes<V> r;
+  if constexpr (S == item_stage::paired) {
+    static_assert(pairs_columns && sizeof(T) == 4);
+    // [R T] lv: the halves of ([r.c0 t.c0] x + [r.c1 t.c1] y) + [r.c2 t.c2] z, rv and T lv
+    using W = typename lane8<T>::type;
+    const auto b = [](const T& c) { return W{c, c, c, c, c, c, c, c}; };
+    const W rt = W(paired(k.r.c0, k.t.c0) * b(l.vx) + paired(k.r.c1, k.t.c1) * b(l.vy)) + paired(k.r.c2, k.t.c2) * b(l.vz);
+    r.lv = low_half(rt);
+    r.lm = V(V(k.r.c0 * splat<V>(l.mx) + k.r.c1 * splat<V>(l.my)) + k.r.c2 * splat<V>(l.mz)) + V(high_half(rt));
+  } else if constexpr (S == item_stage::from_memory) {
+    r = apply_line_map(k, bcast4<V>{splat<V>(l.vx), splat<V>(l.vy), splat<V>(l.vz), V{}},
+                       bcast4<V>{splat<V>(l.mx), splat<V>(l.my), splat<V>(l.mz), V{}});
+  } else {
+    // the line's loads as line_motor_lanes's (rigid3/lane_formulas.hpp)
+    const V lv = load_lanes<V>(l);                    // vx vy vz mx
+    const pair tail = load_lanes<pair, sizeof(V)>(l);  // my mz
+    const V lm = __builtin_shufflevector(lv, __builtin_shufflevector(tail, tail, 0, 1, 0, 1), 3, 4, 5, 5);
+    r = apply_line_map(k, bcast_lanes(lv), bcast_lanes(lm));
+  }
   line<T> out;
   store_lanes(out, V(__builtin_shufflevector(r.lv, r.lm, 0, 1, 2, 4)));
   store_lanes<sizeof(V)>(out, pair{r.lm[1], r.lm[2]});
