@@ -189,6 +189,11 @@ inline constexpr bool lane_formula_scalar = false;
 //     point the one-stage form costs 0.9-1.15 times the formula in that loop, 0.3-0.6 times it per
 //     call with nothing hoisted, under the hand-SSE baseline in both.)
 //   - else the scalar rendering: the formula (points), the two-stage form (lines, planes).
+// The counts above are of the per-item stage that takes its operand from the register; where two
+// stages are taken, how the per-item stage takes its operand (from the register, from memory, or
+// two columns paired in an 8-lane register with AVX) is a second rule of the same kind, by the
+// per-item stage's weighted operations on the target (item_stage_of, rigid3/two_stage.hpp); every
+// way gives the same bits, so it changes no result and no count of the scalar rendering.
 // double's four lanes (32 bytes, where the target has them) keep the products' per-item rule
 // (lanes::per_item_lanes_pay) for the point; every other scalar the scalar renderings.
 enum class transform_form { formula, one_stage, two_stages };

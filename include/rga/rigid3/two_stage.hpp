@@ -359,7 +359,7 @@ inline constexpr bool pairs_columns = false, broadcast_loads = false;
 //             (three 8-lane multiplies for R lv and T lv together, broadcasts from memory).
 // So with AVX: points and planes from memory (7 against 15 and 13; measured the same as the
 // register form, bench/lanes.cpp), lines paired (13 against 16 from memory and 32 from the
-// register; measured 0.78 times the time of the memory form in the plain loop, 1.05 times it per
+// register; measured 0.8 times the time of the memory form in the plain loop, 1.04 times it per
 // call: the pairing of T's and R's columns costs three inserts in the first stage). With SSE2:
 // points and planes from the register (15 = 15 and 13 < 15), lines from memory (28 < 32).
 struct item_stage_cost {
@@ -384,6 +384,7 @@ template <class T, const item_stage_cost& C>
   if (pairs_columns && sizeof(T) == 4 && C.weight(item_stage::paired) < C.weight(best)) best = item_stage::paired;
   return best;
 }
+#if defined(__AVX__)
 template <class T>
 struct lane8 {
   typedef T type __attribute__((vector_size(8 * sizeof(T))));
@@ -400,19 +401,22 @@ template <class V>
 [[nodiscard]] RGA_ALWAYS_INLINE auto paired(const V& a, const V& b) {
   return __builtin_shufflevector(a, b, 0, 1, 2, 3, 4, 5, 6, 7);
 }
+#endif
 
 template <class T, item_stage S = item_stage_of<T, point_item_cost>()>
 [[nodiscard]] RGA_ALWAYS_INLINE point<T> point_two_stage_lanes(const motor<T>& q, const point<T>& p) {
   using V = typename lane4<T>::type;
   const point_map<V> k = point_map_of<T>(load_lanes<V>(q), load_lanes<V, sizeof(V)>(q));
   point<T> out;
+  static_assert(S != item_stage::paired || (pairs_columns && sizeof(T) == 4), "paired: AVX and float");
   if constexpr (S == item_stage::paired) {
-    static_assert(pairs_columns && sizeof(T) == 4);
+#if defined(__AVX__)
     // [c0 c2] ⊙ [x z] + [c1 c3] ⊙ [y w]: the halves c0 x + c1 y and c2 z + c3 w, then their sum
     const V x = load_lanes<V>(p);
     const auto s = paired(k.c0, k.c2) * __builtin_shufflevector(x, x, 0, 0, 0, 0, 2, 2, 2, 2) +
                    paired(k.c1, k.c3) * __builtin_shufflevector(x, x, 1, 1, 1, 1, 3, 3, 3, 3);
     store_lanes(out, V(low_half(s) + high_half(s)));
+#endif
   } else if constexpr (S == item_stage::from_memory) {
     store_lanes(out, apply_point_map(k, bcast4<V>{splat<V>(p.x), splat<V>(p.y), splat<V>(p.z), splat<V>(p.w)}));
   } else {
@@ -425,12 +429,14 @@ template <class T, item_stage S = item_stage_of<T, plane_item_cost>()>
   using V = typename lane4<T>::type;
   const columns3<V> k = plane_map_of<T>(load_lanes<V>(q), load_lanes<V, sizeof(V)>(q));
   plane<T> out;
+  static_assert(S != item_stage::paired || (pairs_columns && sizeof(T) == 4), "paired: AVX and float");
   if constexpr (S == item_stage::paired) {
-    static_assert(pairs_columns && sizeof(T) == 4);
+#if defined(__AVX__)
     // (c0 x + c1 y) as the halves of [c0 c1] ⊙ [x y], + (c2 z + w_only(g))
     const V x = load_lanes<V>(g);
     const auto s = paired(k.c0, k.c1) * __builtin_shufflevector(x, x, 0, 0, 0, 0, 1, 1, 1, 1);
     store_lanes(out, V(V(low_half(s) + high_half(s)) + V(k.c2 * lane_bcast<2>(x) + w_only(x))));
+#endif
   } else if constexpr (S == item_stage::from_memory) {
     store_lanes(out, apply_plane_map(k, splat<V>(g.w), bcast4<V>{splat<V>(g.x), splat<V>(g.y), splat<V>(g.z), V{}}));
   } else {
@@ -445,14 +451,16 @@ template <class T, item_stage S = item_stage_of<T, line_item_cost>()>
   typedef T pair __attribute__((vector_size(2 * sizeof(T))));
   const line_map<V> k = line_map_of<T>(load_lanes<V>(q), load_lanes<V, sizeof(V)>(q));
   line_lanes<V> r;
+  static_assert(S != item_stage::paired || (pairs_columns && sizeof(T) == 4), "paired: AVX and float");
   if constexpr (S == item_stage::paired) {
-    static_assert(pairs_columns && sizeof(T) == 4);
+#if defined(__AVX__)
     // [R T] lv: the halves of ([r.c0 t.c0] x + [r.c1 t.c1] y) + [r.c2 t.c2] z, rv and T lv
     using W = typename lane8<T>::type;
     const auto b = [](const T& c) { return W{c, c, c, c, c, c, c, c}; };
     const W rt = W(paired(k.r.c0, k.t.c0) * b(l.vx) + paired(k.r.c1, k.t.c1) * b(l.vy)) + paired(k.r.c2, k.t.c2) * b(l.vz);
     r.lv = low_half(rt);
     r.lm = V(V(k.r.c0 * splat<V>(l.mx) + k.r.c1 * splat<V>(l.my)) + k.r.c2 * splat<V>(l.mz)) + V(high_half(rt));
+#endif
   } else if constexpr (S == item_stage::from_memory) {
     r = apply_line_map(k, bcast4<V>{splat<V>(l.vx), splat<V>(l.vy), splat<V>(l.vz), V{}},
                        bcast4<V>{splat<V>(l.mx), splat<V>(l.my), splat<V>(l.mz), V{}});
