@@ -119,6 +119,58 @@ TEST_CASE("line_to_line of nearly opposite lines: no cancellation in 1 + cos", "
   for (ld delta : {1e-3L, 1e-5L, 1e-6L}) check_nearly_opposite<float>(g, delta, 2 * 1.2e-7L);
 }
 
+// Lines far from the origin whose common perpendicular passes through it: k and l cross the axis
+// n (through the origin) at heights h ∈ [40, 80] and h + d (|d| ≤ 1), at an angle α ≤ π/2 about it.
+// Their unit moments have the size D = max(|m̂_k|, |m̂_l|) ≈ h, the result's only ~d/2: every
+// rounding of a moment-sized term is (D / |R|) ulps of the result. The error of the double result
+// (in ulps of its largest component |R|, against line_to_line in long double on the same inputs,
+// 11 bits more) is bounded by a few roundings of such terms, e (1 + D) / (cos(α/2) |R|) ulps
+// (cos(α/2) = N/2, the normalization's divisor): e = 0.81 here, 1.25 over 20 000 such inputs with
+// h up to 100. It was 2.7-3.3 when 𝟙 + Q was formed from the rounded moment sum m̂_k + m̂_l of the
+// unit lines (docs/accuracy.md, line_to_line).
+TEST_CASE("line_to_line of lines far from the origin: no rounded moment sum", "[bad_inputs][line_to_line]") {
+  if (std::numeric_limits<ld>::digits < 64) {
+    WARN("long double is not wider than double here: not measured");
+    return;
+  }
+  std::mt19937_64 g(2026);
+  std::uniform_real_distribution<double> u01(0, 1);
+  std::normal_distribution<double> nd;
+  double worst = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    ld n[3] = {nd(g), nd(g), nd(g)}, e[3] = {nd(g), nd(g), nd(g)};
+    const ld ln = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (auto& x : n) x /= ln;
+    const ld ne = n[0] * e[0] + n[1] * e[1] + n[2] * e[2];
+    for (int i = 0; i < 3; ++i) e[i] -= ne * n[i];
+    const ld le = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+    for (auto& x : e) x /= le;
+    const ld f[3] = {n[1] * e[2] - n[2] * e[1], n[2] * e[0] - n[0] * e[2], n[0] * e[1] - n[1] * e[0]};
+    const ld alpha = 1.5707963L * u01(g), h = 40 + 40 * u01(g), d = 2 * u01(g) - 1;
+    const ld w[3] = {std::cos(alpha) * e[0] + std::sin(alpha) * f[0], std::cos(alpha) * e[1] + std::sin(alpha) * f[1],
+                     std::cos(alpha) * e[2] + std::sin(alpha) * f[2]};
+    // the line through the point c n with direction t: (t, (c n) × t)
+    const auto at = [&](ld c, const ld* t) {
+      return line<double>(double(t[0]), double(t[1]), double(t[2]), double(c * (n[1] * t[2] - n[2] * t[1])),
+                          double(c * (n[2] * t[0] - n[0] * t[2])), double(c * (n[0] * t[1] - n[1] * t[0])));
+    };
+    const line<double> k = at(h, e), l = at(h + d, w);
+    const auto widen = [](const line<double>& a) { return line<ld>(a.vx, a.vy, a.vz, a.mx, a.my, a.mz); };
+    const auto ref = line_to_line(widen(k), widen(l));
+    const auto r = line_to_line(k, l);
+    // the reference is the motion: it carries k onto l
+    REQUIRE(double(max_diff(transform(ref, unitize(widen(k))), unitize(widen(l)))) <= 1e-12);
+    ld mag = 0;
+    for (auto c : to_dense(ref)) mag = std::max(mag, std::abs(c));
+    const ld ulp = std::ldexp(ld(1), std::ilogb(double(mag)) - 52);
+    const ld big = std::max(std::abs(h), std::abs(h + d));
+    const ld bound = (1 + big) / (std::cos(alpha / 2) * mag);
+    worst = std::max(worst, double(max_diff(r, ref) / ulp / bound));
+  }
+  INFO("max error / ((1 + D) / (cos(α/2) |R|)) = " << worst);
+  CHECK(worst <= 2.0);
+}
+
 TEST_CASE("line_to_line refuses opposite lines within rounding, accepts any scale", "[bad_inputs][line_to_line]") {
   const auto opposite = Catch::Contains("opposite");
   const line<double> k = wedge(point<double>(1, 2, 3), point<double>(-2, 0.5, 4));

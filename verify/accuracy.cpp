@@ -105,7 +105,7 @@ constexpr bound bounds[] = {
     {"screw_parameters motor", 160, 280, 120, 190},
     {"interpolate(Q1, Q2, t)", 120, 220, 87, 87},
     {"blend(Q1, Q2, t)", 64, 33, 23, 19},
-    {"line_to_line(k, l)", 29, 24, 22, 22},
+    {"line_to_line(k, l)", 1, 20, 1, 20},
     {"to_matrix motor", 4.8, 5.1, 4.8, 4.6},
     {"motor_from_matrix", 7.8, 7.9, 7.8, 7.9},
     {"flector_from_matrix", 6.6, 9.3, 6.6, 9.3},

@@ -140,20 +140,23 @@ template <class T>
 
 // a / ‖a‖○ for a line of any finite scale: divided by its largest direction component first, so
 // the squares of the norm neither overflow nor underflow. zero: the direction is 0 (not NaN).
+// scaled and norm are the steps: a / big, and its weight norm in [1, √3] (value = scaled / norm).
 template <class T>
 struct unit_line_result {
   line<T> value;
   bool zero;
+  line<T> scaled;
+  T norm;
 };
 template <class T>
 [[nodiscard]] constexpr unit_line_result<T> unit_line(const line<T>& a) {
   const vec3<T> v{a.vx, a.vy, a.vz};
   T big = math::max(math::abs(a.vz), math::max(math::abs(a.vx), math::abs(a.vy)));
   if (has_nan(v)) big = nan_value<T>();
-  if (big == T(0)) return {a, true};
+  if (big == T(0)) return {a, true, a, T(0)};
   const line<T> b(T(a.vx / big), T(a.vy / big), T(a.vz / big), T(a.mx / big), T(a.my / big), T(a.mz / big));
   const T n = math::sqrt(T(b.vx * b.vx + b.vy * b.vy + b.vz * b.vz));  // in [1, √3]
-  return {line<T>(T(b.vx / n), T(b.vy / n), T(b.vz / n), T(b.mx / n), T(b.my / n), T(b.mz / n)), false};
+  return {line<T>(T(b.vx / n), T(b.vy / n), T(b.vz / n), T(b.mx / n), T(b.my / n), T(b.mz / n)), false, b, n};
 }
 
 // The parts of Q / ‖Q‖○, negated when its vw is negative (Principal): the representative of the
@@ -361,6 +364,16 @@ template <class T>
 // components (no cancellation against 1), times k̰̂. Its weight norm is |v̂_k + v̂_l| = √(2 + 2 vw),
 // so R = (𝟙 + Q)/N ⟇ (𝟙 − mw/N² 1) with N that norm, as in sqrt's general form.
 //
+// Only the weight scalar 1 + cos α needs the bisector. k̂ ⟇ k̰̂ = |v̂|² 𝟙 + (a multiple of v̂·m̂) 1
+// has no vector parts for any k̂, so the vector parts of 𝟙 + Q are exactly those of l̂ ⟇ k̰̂, and
+// its bulk scalar is l̂ ⟇ k̰̂'s plus k̂ ⟇ k̰̂'s (v̂·m̂: zero for an exact line, rounding noise for a
+// rounded one). Those are taken from the lines as scaled by their largest direction components,
+// divided once by both norms (the product is bilinear): the sum of the moments m̂_k + m̂_l rounded
+// terms of the size of the lines' distances from the origin, which cancel in the result's moment
+// when the common perpendicular passes near the origin, and the unit lines' moments carry two
+// roundings each. (Same values in exact arithmetic; double's worst error over the accuracy corpus
+// went from 23.5 to 9.8 ulps on regular inputs and from 31 to 9.1 on nearly parallel lines.)
+//
 // Preconditions: both lines have non-zero weight (at any scale: each is divided by its largest
 // direction component before its norm is taken), and their directions are not opposite: the
 // unit directions carry up to 3 roundings each (≤ 1.5 ε in the sum's length), so a sum shorter
@@ -370,14 +383,22 @@ template <class T>
 [[nodiscard]] constexpr motor<T> line_to_line(const line<T>& k, const line<T>& l) {
   const auto kh = unit_line(k), lh = unit_line(l);
   expects<precondition::line_to_line_needs_nonzero_weight>(!(kh.zero || lh.zero));
-  const line<T> h(kh.value.vx + lh.value.vx, kh.value.vy + lh.value.vy, kh.value.vz + lh.value.vz,
-                  kh.value.mx + lh.value.mx, kh.value.my + lh.value.my, kh.value.mz + lh.value.mz);
+  // the bisector's direction v̂_k + v̂_l (its moment is not needed: see above)
+  const line<T> h(kh.value.vx + lh.value.vx, kh.value.vy + lh.value.vy, kh.value.vz + lh.value.vz, T(0), T(0), T(0));
   const T sum = norm3(vec3<T>{h.vx, h.vy, h.vz});  // 2 cos(α/2)
   const bool opposite = sum <= T(T(4) * math::epsilon<T>());
   expects<precondition::line_to_line_needs_lines_not_opposite>(!opposite);
   if (kh.zero || lh.zero || opposite)  // refused (release builds)
     return motor<T>(nan_value<T>(), T(0), T(0), nan_value<T>(), T(0), T(0), T(0), T(0));
-  const motor<T> p = geometric_antiproduct(h, antireverse(kh.value));  // 𝟙 + Q
+  // 𝟙 + Q = l̂ ⟇ k̰̂ + k̂ ⟇ k̰̂: the vector parts and l̂'s part of mw from the scaled lines (bilinear:
+  // divided once by both norms), k̂'s part of mw (its v̂·m̂, ~0) by k's norm squared, and the weight
+  // scalar 1 + cos α from the bisector's direction
+  const motor<T> q = geometric_antiproduct(lh.scaled, antireverse(kh.scaled));
+  const motor<T> kk = geometric_antiproduct(kh.scaled, antireverse(kh.scaled));
+  const motor<T> w = geometric_antiproduct(h, antireverse(kh.value));
+  const T d = T(kh.norm * lh.norm);
+  const motor<T> p(T(q.vx / d), T(q.vy / d), T(q.vz / d), w.vw, T(q.mx / d), T(q.my / d), T(q.mz / d),
+                   T(T(q.mw / d) + T(kk.mw / kh.norm / kh.norm)));
   const T n = norm3(vec3<T>{norm3(vec3<T>{p.vx, p.vy, p.vz}), p.vw, T(0)});
   const T c = T(p.mw / n / n);
   return motor<T>(T(p.vx / n), T(p.vy / n), T(p.vz / n), T(p.vw / n), T((p.mx - c * p.vx) / n),
