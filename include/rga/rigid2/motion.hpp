@@ -175,13 +175,23 @@ template <class A, class B>
 // 𝟙 + l̂ ⟇ k̂ unitized (the half of l̂ ⟇ k̂ that keeps orientations). Formed as (l̂ + k̂) ⟇ k̂, equal
 // since k̂ ⟇ k̂ = 𝟙 for a unit line: for nearly opposite lines 𝟙 + l̂ ⟇ k̂ would cancel 1 + cos α,
 // while the bisector sum l̂ + k̂ only subtracts rounded unit components (3D's line_to_line, top of
-// its comment). Each line is divided by its largest normal component before its norm is taken
-// (any finite scale). Precondition: l is not k reversed nor antiparallel to it (then every half
+// its comment). Only that weight scalar 1 + cos α needs the bisector: k̂ ⟇ k̂ = |n̂|² 𝟙 has no
+// point part (each of its components is a product minus the same product, 0 in floating point
+// too), so the point part (x, y, z) of 𝟙 + l̂ ⟇ k̂ is exactly l̂ ⟇ k̂'s, taken from the lines as
+// scaled by their largest normal components and divided once by both norms (the product is
+// bilinear). The sum l̂ + k̂ rounded the lines' offsets (of the size of their distances from the
+// origin) and the unit lines carried two roundings each: for far lines those terms cancel in x
+// and y (tests/test_bad_inputs.cpp). Each line is divided by its largest normal component before
+// its norm is taken (any finite scale). Precondition: l is not k reversed nor antiparallel to it (then every half
 // turn about a point midway carries k onto l): a normal sum shorter than 4 ε, which rounding
 // cannot tell from zero, is refused (NaN in release builds). NaN in, NaN out.
 namespace detail {
 template <class T>
 [[nodiscard]] constexpr motor<T> line_to_line(const line<T>& k, const line<T>& l) {
+  struct scaled {
+    line<T> unit, big;  // a / ‖a‖○, and a divided by its largest normal component
+    T norm;             // big's weight norm, in [1, √2]
+  };
   const auto unit = [](const line<T>& a) {
     const T big = math::max(math::abs(a.x), math::abs(a.y));
     const bool nan = a.x != a.x || a.y != a.y;
@@ -189,16 +199,22 @@ template <class T>
     const T d = nan ? math::quiet_nan<T>() : big;
     const line<T> b(T(a.x / d), T(a.y / d), T(a.z / d));
     const T n = math::sqrt(T(b.x * b.x + b.y * b.y));
-    return line<T>(T(b.x / n), T(b.y / n), T(b.z / n));
+    return scaled{line<T>(T(b.x / n), T(b.y / n), T(b.z / n)), b, n};
   };
-  const line<T> kh = unit(k), lh = unit(l);
-  const line<T> h(T(kh.x + lh.x), T(kh.y + lh.y), T(kh.z + lh.z));
+  const scaled kh = unit(k), lh = unit(l);
+  // the bisector's normal n̂_k + n̂_l (its offset is not needed: see above)
+  const line<T> h(T(kh.unit.x + lh.unit.x), T(kh.unit.y + lh.unit.y), T(0));
   const T sum = math::sqrt(T(h.x * h.x + h.y * h.y));  // 2 cos(α/2) ≤ 2: no overflow
   const bool opposite = sum <= T(T(4) * math::epsilon<T>());
   rga::expects<precondition::line_to_line_needs_lines_not_opposite>(!opposite);
   if (opposite) return motor<T>(math::quiet_nan<T>(), math::quiet_nan<T>(), math::quiet_nan<T>(), math::quiet_nan<T>());
-  const motor<T> q(geometric_antiproduct(h, kh));
-  return detail::unitized<precondition::line_to_line_needs_lines_not_opposite>(q);
+  // 𝟙 + Q: the point part from l ⟇ k of the scaled lines over both norms, the weight scalar
+  // 1 + cos α = h · n̂_k from the bisector
+  const motor<T> q(geometric_antiproduct(lh.big, kh.big));
+  const motor<T> w(geometric_antiproduct(h, kh.unit));
+  const T d = T(kh.norm * lh.norm);
+  const motor<T> p(T(q.x / d), T(q.y / d), T(q.z / d), w.w);
+  return detail::unitized<precondition::line_to_line_needs_lines_not_opposite>(p);
 }
 }  // namespace detail
 // The unit motor taking line k to line l. Preconditions (above): reflection_needs_nonzero_weight,
