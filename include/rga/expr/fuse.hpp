@@ -599,6 +599,26 @@ struct fuse_plan {
     static constexpr std::size_t others = cells_plan.others - cells_plan.out_regs + scalings + result_plan.others - result_plan.a_regs;
   };
 
+  // The result stage on lanes, the tail of both lane forms: u (Nu slots) into RK's registers, the
+  // result columns from the cell registers (Quadratic: RK is a quad_kernel, its plan's columns;
+  // else a lane_kernel, its lane plan's), then out of the registers into the result's slots in R.
+  template <class T, class R, class RK, bool Quadratic, std::size_t Nu, class U>
+  [[nodiscard]] RGA_ALWAYS_INLINE static auto result_on_lanes(const typename RK::V* cell_regs, const U& u) {
+    using Vec = typename RK::V;
+    Vec u_regs[RK::b_regs];
+    lanes::load_registers<RK, Nu>(u_regs, slot_pointers(u), std::make_index_sequence<RK::b_regs>{});
+    Vec acc[RK::out_regs];
+    if constexpr (Quadratic)
+      lanes::quad_emit<RK>(acc, cell_regs, u_regs, std::make_index_sequence<RK::plan.columns>{});
+    else
+      lanes::lane_emit_registers<RK>(acc, cell_regs, u_regs, std::make_index_sequence<RK::lp.columns>{});
+    T out[RK::out_regs * RK::W];
+    __builtin_memcpy(out, static_cast<const void*>(acc), sizeof out);
+    std::array<R, size> r;
+    for (std::size_t s = 0; s < size; ++s) r[s] = out[s];
+    return make_result<Alg, R, shape>(r);
+  }
+
   // The whole kernel on one item in the quadratic lane form: x the quadratic argument, u the
   // linear one, R the result scalar.
   template <class T, class R, class XPos, class X, class U>
@@ -612,15 +632,7 @@ struct fuse_plan {
     Vec cell_regs[cells_k::out_regs];
     lanes::quad_emit<cells_k>(cell_regs, x_regs, x_regs, std::make_index_sequence<cells_k::plan.columns>{});
     lanes::scale_registers<cells_k, form::scale>(cell_regs, std::make_index_sequence<cells_k::out_regs>{});
-    Vec u_regs[result_k::b_regs];
-    lanes::load_registers<result_k, form::nu>(u_regs, slot_pointers(u), std::make_index_sequence<result_k::b_regs>{});
-    Vec acc[result_k::out_regs];
-    lanes::quad_emit<result_k>(acc, cell_regs, u_regs, std::make_index_sequence<result_k::plan.columns>{});
-    T out[result_k::out_regs * result_k::W];
-    __builtin_memcpy(out, static_cast<const void*>(acc), sizeof out);
-    std::array<R, size> r;
-    for (std::size_t s = 0; s < size; ++s) r[s] = out[s];
-    return make_result<Alg, R, shape>(r);
+    return result_on_lanes<T, R, result_k, true, form::nu>(cell_regs, u);
   }
 
   // The whole kernel on one item in the lane form: nodes (scalar), cells (lanes or scalar, by
@@ -651,15 +663,7 @@ struct fuse_plan {
       lanes::load_registers<result_k, form::positions>(cell_regs, static_cast<const T*>(c),
                                                        std::make_index_sequence<form::natural::lp.columns>{});
     }
-    Vec u_regs[result_k::b_regs];
-    lanes::load_registers<result_k, form::nu>(u_regs, slot_pointers(u), std::make_index_sequence<result_k::b_regs>{});
-    Vec acc[result_k::out_regs];
-    lanes::lane_emit_registers<result_k>(acc, cell_regs, u_regs, std::make_index_sequence<result_k::lp.columns>{});
-    T out[result_k::out_regs * result_k::W];
-    __builtin_memcpy(out, static_cast<const void*>(acc), sizeof out);
-    std::array<R, size> r;
-    for (std::size_t s = 0; s < size; ++s) r[s] = out[s];
-    return make_result<Alg, R, shape>(r);
+    return result_on_lanes<T, R, result_k, false, form::nu>(cell_regs, u);
   }
   template <class T, class R, class Tuple, class U>
   [[nodiscard]] RGA_ALWAYS_INLINE static auto eval_lanes(const Tuple& args, const U& u) {
