@@ -231,13 +231,15 @@ template <std::size_t N>
 struct blade_index_list {
   std::uint8_t b[N == 0 ? 1 : N];
 };
-template <shape_t S>
-inline constexpr blade_index_list<shape_size(S)> blades_of = [] {
-  blade_index_list<shape_size(S)> r{};
-  shape_t s = S;
+template <std::size_t N>
+[[nodiscard]] constexpr blade_index_list<N> make_blade_index_list(shape_t s) {
+  blade_index_list<N> r{};
   for (std::size_t k = 0; s != 0; ++k, s &= s - 1) r.b[k] = static_cast<std::uint8_t>(std::countr_zero(s));
   return r;
-}();
+}
+// (A direct call, not a lambda: g++ evaluates a lambda initializer about twice, docs/compile_time.md.)
+template <shape_t S>
+inline constexpr blade_index_list<shape_size(S)> blades_of = make_blade_index_list<shape_size(S)>(S);
 }  // namespace detail
 
 // Writable slot access on any value whose traits allow it.

@@ -248,12 +248,10 @@ struct packed_kernel {
   // Planned for at most 64 terms (every product of two named types; a dense product's 256 terms
   // would cost more compile time than its lanes could pay back).
   static constexpr std::size_t max_packed_terms = 64;
-  static constexpr packed_plan<NT, W> lp = [] {
-    if constexpr (NT <= max_packed_terms)
-      return plan_packed<NT, W, NT>(L::terms, NT, NOut, NA, NB, OPos::pos.data(), APos::pos.data(), BPos::pos.data());
-    else
-      return packed_plan<NT, W>{false};
-  }();
+  // A direct call, not a lambda: g++ pays a lambda initializer's evaluation about twice (0.04 G
+  // instructions for the motor product's plan, docs/compile_time.md). nt = 0: not ok.
+  static constexpr packed_plan<NT, W> lp = plan_packed<NT, W, (NT <= max_packed_terms ? NT : 0)>(
+      L::terms, NT <= max_packed_terms ? NT : 0, NOut, NA, NB, OPos::pos.data(), APos::pos.data(), BPos::pos.data());
   // The per-item rule (per_item_lanes_pay, core/lanes.hpp); lane_cost counts the shuffles once.
   static constexpr bool chosen_per_item =
       lane_kernel_scalar<T> && lp.ok && per_item_lanes_pay(lp.shuffles, lp.lane_cost - lp.shuffles, lp.scalar_cost);

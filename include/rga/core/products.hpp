@@ -93,18 +93,21 @@ template <std::size_t Cap, std::size_t NB>
 
 // For a binary table: rows[a] = the blades b with a non-zero product a (op) b, so that a plan
 // (and expr/expand.hpp) visits only the pairs that give a term (a dot product of two motors: 8
-// pairs of 64).
-template <class Op, class Alg>
-inline constexpr auto nonzero_rows = [] {
-  std::array<shape_t, blade_count<Alg>> r{};
-  if constexpr (Op::template table<Alg>.size() == blade_count<Alg> * blade_count<Alg>) {
-    const table_entry* const t = Op::template table<Alg>.data();
-    for (std::size_t a = 0; a < blade_count<Alg>; ++a)
-      for (std::size_t b = 0; b < blade_count<Alg>; ++b)
-        if (t[a * blade_count<Alg> + b].coef != 0) r[a] |= shape_t{1} << b;
-  }
+// pairs of 64). The variables below are initialized by direct calls, not lambdas: g++ evaluates
+// a lambda initializer about twice (docs/compile_time.md).
+template <std::size_t NB>
+[[nodiscard]] constexpr std::array<shape_t, NB> make_nonzero_rows(const table_entry* t, std::size_t size) {
+  std::array<shape_t, NB> r{};
+  shape_t* const out = r.data();
+  if (size == NB * NB)
+    for (std::size_t a = 0; a < NB; ++a)
+      for (std::size_t b = 0; b < NB; ++b)
+        if (t[a * NB + b].coef != 0) out[a] |= shape_t{1} << b;
   return r;
-}();
+}
+template <class Op, class Alg>
+inline constexpr std::array<shape_t, blade_count<Alg>> nonzero_rows =
+    make_nonzero_rows<blade_count<Alg>>(Op::template table<Alg>.data(), Op::template table<Alg>.size());
 
 // The terms of one product (Binary) or unary map for operand shapes SA (and SB). Keep: the
 // result blades wanted (an enclosing projection or target); the others are not computed.
@@ -135,22 +138,26 @@ using unary_terms = std::make_index_sequence<unary_plan<algebra_of<A>, Op, shape
 
 // Where each slot of V sits in memory, for the packed lane kernel's registers: the declaration
 // (so memory) order of a named type's members, slot order for anything else.
+template <std::size_t N>
+[[nodiscard]] constexpr std::array<std::uint32_t, N> make_memory_positions(const std::size_t* member_of_slot) {
+  std::array<std::uint32_t, N> r{};
+  std::uint32_t* const out = r.data();
+  for (std::size_t k = 0; k < N; ++k) out[k] = static_cast<std::uint32_t>(member_of_slot != nullptr ? member_of_slot[k] : k);
+  return r;
+}
+// A named type's member (declaration order) of each storage slot, null for any other value.
+template <class V>
+inline constexpr const std::size_t* member_order = nullptr;
+template <class V>
+  requires requires {
+    value_traits<V>::member_of_slot;
+    V::rga_description::members();
+  }
+inline constexpr const std::size_t* member_order<V> = value_traits<V>::member_of_slot.data();
 template <class V>
 struct memory_positions {
-  static constexpr std::array<std::uint32_t, shape_size(shape_of<V>)> pos = [] {
-    std::array<std::uint32_t, shape_size(shape_of<V>)> r{};
-    for (std::size_t k = 0; k < r.size(); ++k) r[k] = static_cast<std::uint32_t>(k);
-    if constexpr (requires {
-                    value_traits<V>::slot_members;
-                    V::rga_description::members();
-                  }) {
-      constexpr auto all = V::rga_description::members();
-      for (std::size_t k = 0; k < r.size(); ++k)
-        for (std::size_t j = 0; j < all.size(); ++j)
-          if (all[j] == value_traits<V>::slot_members[k]) r[k] = static_cast<std::uint32_t>(j);
-    }
-    return r;
-  }();
+  static constexpr std::array<std::uint32_t, shape_size(shape_of<V>)> pos =
+      make_memory_positions<shape_size(shape_of<V>)>(member_order<V>);
   // V's object is its scalars in that order, with no padding (a packed kernel stores into it).
   static constexpr bool direct =
       requires { V::rga_description::members(); } && std::is_standard_layout_v<V> && std::is_trivially_copyable_v<V> &&

@@ -71,13 +71,48 @@ struct flat_basis {
   }
 };
 
+// The products of every pair of blades with masks ma[i], mb[j] and signs sa[i], sb[j] (named =
+// sign · canonical): entry (i, j) is blade index_of_mask[m] with coefficient sa sb · (the
+// reordering sign) · (the metric of the common vectors) · rs[m], m = ma ^ mb, into out[i · NB
+// + j] (rs and ri: the result's sign and index by mask, so that the antiproducts map the product
+// back through the left complement). The pair's work is inline, with the prefix parity of each
+// b hoisted out of the loop: g++'s constant evaluator pays for every call and every step, and
+// the small TU builds the ⟇ table (docs/compile_time.md).
+template <std::size_t NB>
+constexpr void fill_products(const std::uint32_t* ma, const int* sa, const std::uint32_t* mb, const int* sb,
+                             const int* metric_of_mask, const int* rs, const std::uint8_t* ri, bool exterior,
+                             table_entry* out) {
+  std::uint32_t above[NB];  // bit m: the parity of b's vectors below m (see reorder_sign)
+  for (std::size_t j = 0; j < NB; ++j) {
+    std::uint32_t x = mb[j] << 1;
+    x ^= x << 1;
+    x ^= x << 2;
+    x ^= x << 4;
+    above[j] = x;
+  }
+  for (std::size_t i = 0; i < NB; ++i) {
+    const std::uint32_t a = ma[i];
+    for (std::size_t j = 0; j < NB; ++j) {
+      const std::uint32_t common = a & mb[j];
+      if (exterior && common) continue;
+      const int coef = metric_of_mask[common];
+      if (coef == 0) continue;
+      const std::uint32_t m = a ^ mb[j];
+      const int sign = (std::popcount(a & above[j]) & 1) ? -sa[i] : sa[i];
+      out[i * NB + j] = {sign * sb[j] * coef * rs[m], ri[m]};
+    }
+  }
+}
+
 template <algebra_descriptor A>
 [[nodiscard]] constexpr binary_table<A> make_product_table(bool exterior) {
+  constexpr std::size_t nb = blade_count<A>;
   const flat_basis<A> basis{};
+  int rs[nb] = {};  // by mask: canonical = sign · named
+  for (std::size_t i = 0; i < nb; ++i) rs[basis.mask[i]] = basis.sign[i];
   binary_table<A> t{};
-  table_entry* const out = t.data();
-  for (std::size_t i = 0; i < blade_count<A>; ++i)
-    for (std::size_t j = 0; j < blade_count<A>; ++j) out[i * blade_count<A> + j] = basis.product(i, j, exterior);
+  fill_products<nb>(basis.mask, basis.sign, basis.mask, basis.sign, basis.metric_of_mask, rs, basis.index_of_mask,
+                    exterior, t.data());
   return t;
 }
 
@@ -120,18 +155,24 @@ template <algebra_descriptor A>
 // TU using only the antiproduct then never builds.
 template <algebra_descriptor A>
 [[nodiscard]] constexpr binary_table<A> make_anti_product_table(bool exterior) {
+  constexpr std::size_t nb = blade_count<A>;
   const flat_basis<A> basis{};
-  table_entry r[blade_count<A>], l[blade_count<A>];
+  table_entry r[nb], l[nb];
   fill_complement_table<A>(basis, true, r);
   fill_complement_table<A>(basis, false, l);
+  // operand i as its right complement: mask and sign (complement coefficient · named sign);
+  // the product's blade by mask back through the left complement
+  std::uint32_t cm[nb] = {};
+  int cs[nb] = {}, rs[nb] = {};
+  std::uint8_t ri[nb] = {};
+  for (std::size_t i = 0; i < nb; ++i) {
+    cm[i] = basis.mask[r[i].index];
+    cs[i] = r[i].coef * basis.sign[r[i].index];
+    rs[basis.mask[i]] = basis.sign[i] * l[i].coef;
+    ri[basis.mask[i]] = l[i].index;
+  }
   binary_table<A> t{};
-  table_entry* const out = t.data();
-  for (std::size_t i = 0; i < blade_count<A>; ++i)
-    for (std::size_t j = 0; j < blade_count<A>; ++j) {
-      const table_entry p = basis.product(r[i].index, r[j].index, exterior);
-      if (p.coef == 0) continue;
-      out[i * blade_count<A> + j] = {r[i].coef * r[j].coef * p.coef * l[p.index].coef, l[p.index].index};
-    }
+  fill_products<nb>(cm, cs, cm, cs, basis.metric_of_mask, rs, ri, exterior, t.data());
   return t;
 }
 
@@ -258,18 +299,25 @@ template <algebra_descriptor A>
 inline constexpr int horizon_sign =
     ops::right_complement::table<A>[A::basis.index_of_mask[1u << (A::dim - 1)]].coef;
 
-// attitude(a) = antiwedge(a, horizon): a unary map, one column of the antiwedge table.
+// attitude(a) = antiwedge(a, horizon): a unary map, one column of the antiwedge table (a direct
+// call, not a lambda: g++ evaluates a lambda initializer about twice, docs/compile_time.md).
+namespace detail {
+template <algebra_descriptor A>
+[[nodiscard]] constexpr unary_table<A> make_column_table(const table_entry* binary, std::size_t column, int sign) {
+  unary_table<A> t{};
+  table_entry* const out = t.data();
+  for (std::size_t i = 0; i < blade_count<A>; ++i) {
+    const table_entry e = binary[i * blade_count<A> + column];
+    out[i] = {e.coef * sign, e.index};
+  }
+  return t;
+}
+}  // namespace detail
 namespace ops {
 struct attitude {
   template <algebra_descriptor A>
-  static constexpr auto table = [] {
-    detail::unary_table<A> t{};
-    for (std::size_t i = 0; i < blade_count<A>; ++i) {
-      const auto e = antiwedge::table<A>[i * blade_count<A> + horizon_index<A>];
-      t[i] = {e.coef * horizon_sign<A>, e.index};
-    }
-    return t;
-  }();
+  static constexpr auto table =
+      detail::make_column_table<A>(antiwedge::table<A>.data(), horizon_index<A>, horizon_sign<A>);
 };
 }  // namespace ops
 

@@ -181,6 +181,16 @@ struct named_layout {
   static constexpr std::array<std::size_t, n> member_of_slot = data.member_of_slot;
 };
 
+// The member pointer of each storage slot, from the members in declaration order.
+template <class P, std::size_t N>
+[[nodiscard]] constexpr std::array<P, N> make_slot_members(const std::array<P, N>& all, const std::size_t* member_of_slot) {
+  std::array<P, N> r{};
+  P* const out = r.data();
+  const P* const in = all.data();
+  for (std::size_t k = 0; k < N; ++k) out[k] = in[member_of_slot[k]];
+  return r;
+}
+
 // Copies v into a named (or any) target, checking that no blade of v is lost and, unless
 // Explicit (value_cast), that the scalar does not narrow. An expression is evaluated first.
 template <bool Explicit = false, class Target, operand V>
@@ -224,11 +234,12 @@ struct value_traits<S> {
   static constexpr shape_t shape = detail::named_layout<S>::shape;
   // The member pointer of each storage slot, computed once (a constant, so that an access is one
   // load at a fixed offset, with no array of member pointers for the optimizer to fold away).
-  static constexpr std::array<scalar_type S::*, detail::named_layout<S>::n> slot_members = [] {
-    std::array<scalar_type S::*, detail::named_layout<S>::n> r{};
-    for (std::size_t k = 0; k < r.size(); ++k) r[k] = D::members()[detail::named_layout<S>::member_of_slot[k]];
-    return r;
-  }();
+  // (A direct call, not a lambda: docs/compile_time.md.)
+  static constexpr std::array<scalar_type S::*, detail::named_layout<S>::n> slot_members =
+      detail::make_slot_members(D::members(), detail::named_layout<S>::member_of_slot.data());
+  // The member (declaration order) stored in each slot: the memory order of the packed kernels.
+  static constexpr const std::array<std::size_t, detail::named_layout<S>::n>& member_of_slot =
+      detail::named_layout<S>::member_of_slot;
   // The member stored in slot Slot (read-only).
   template <std::size_t Slot>
   [[nodiscard]] static constexpr const scalar_type& get(const S& s) {
