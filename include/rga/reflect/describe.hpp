@@ -121,11 +121,18 @@ template <class Alg, std::size_t N>
 
 // The shape a named type's description declares (RGA_RESULT_TYPE's key), without the checks
 // of named_layout.
+template <class Alg>
+[[nodiscard]] constexpr shape_t shape_of_blades(const name_view* blades, std::size_t n) {
+  shape_t s = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const int b = blade_index<Alg>(blades[k]);
+    if (b >= 0) s |= shape_t{1} << b;
+  }
+  return s;
+}
 template <class S>
-inline constexpr shape_t described_shape =
-    make_member_layout<typename named_description<S>::algebra_type, named_description<S>::blades.size()>(
-        named_description<S>::blades.data())
-        .shape;
+inline constexpr shape_t described_shape = shape_of_blades<typename named_description<S>::algebra_type>(
+    named_description<S>::blades.data(), named_description<S>::blades.size());
 
 // Every member has the description's scalar type (an accessor returns a reference to it).
 template <class D, class S>
