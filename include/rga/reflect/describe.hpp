@@ -121,18 +121,19 @@ template <class Alg, std::size_t N>
 
 // The shape a named type's description declares (RGA_RESULT_TYPE's key), without the checks
 // of named_layout.
-template <class Alg>
-[[nodiscard]] constexpr shape_t shape_of_blades(const name_view* blades, std::size_t n) {
+template <class Alg, std::size_t N>
+[[nodiscard]] constexpr shape_t shape_of_blades(const name_view* blades) {
   shape_t s = 0;
-  for (std::size_t k = 0; k < n; ++k) {
+  for (std::size_t k = 0; k < N; ++k) {
     const int b = blade_index<Alg>(blades[k]);
     if (b >= 0) s |= shape_t{1} << b;
   }
   return s;
 }
 template <class S>
-inline constexpr shape_t described_shape = shape_of_blades<typename named_description<S>::algebra_type>(
-    named_description<S>::blades.data(), named_description<S>::blades.size());
+inline constexpr shape_t described_shape =
+    shape_of_blades<typename named_description<S>::algebra_type, named_description<S>::blades.size()>(
+        named_description<S>::blades.data());
 
 // Every member has the description's scalar type (an accessor returns a reference to it).
 template <class D, class S>
