@@ -138,26 +138,30 @@ using unary_terms = std::make_index_sequence<unary_plan<algebra_of<A>, Op, shape
 
 // Where each slot of V sits in memory, for the packed lane kernel's registers: the declaration
 // (so memory) order of a named type's members, slot order for anything else.
-template <std::size_t N>
+// Named: whether member_of_slot is given (a flag, not a null test: g++ with -fsanitize=undefined
+// does not fold the comparison of a static array's address with null in a constant expression).
+template <std::size_t N, bool Named>
 [[nodiscard]] constexpr std::array<std::uint32_t, N> make_memory_positions(const std::size_t* member_of_slot) {
   std::array<std::uint32_t, N> r{};
   std::uint32_t* const out = r.data();
-  for (std::size_t k = 0; k < N; ++k) out[k] = static_cast<std::uint32_t>(member_of_slot != nullptr ? member_of_slot[k] : k);
+  for (std::size_t k = 0; k < N; ++k) out[k] = static_cast<std::uint32_t>(Named ? member_of_slot[k] : k);
   return r;
 }
 // A named type's member (declaration order) of each storage slot, null for any other value.
 template <class V>
+inline constexpr bool has_member_order = requires {
+  value_traits<V>::member_of_slot;
+  V::rga_description::members();
+};
+template <class V>
 inline constexpr const std::size_t* member_order = nullptr;
 template <class V>
-  requires requires {
-    value_traits<V>::member_of_slot;
-    V::rga_description::members();
-  }
+  requires has_member_order<V>
 inline constexpr const std::size_t* member_order<V> = value_traits<V>::member_of_slot.data();
 template <class V>
 struct memory_positions {
   static constexpr std::array<std::uint32_t, shape_size(shape_of<V>)> pos =
-      make_memory_positions<shape_size(shape_of<V>)>(member_order<V>);
+      make_memory_positions<shape_size(shape_of<V>), has_member_order<V>>(member_order<V>);
   // V's object is its scalars in that order, with no padding (a packed kernel stores into it).
   static constexpr bool direct =
       requires { V::rga_description::members(); } && std::is_standard_layout_v<V> && std::is_trivially_copyable_v<V> &&
