@@ -21,6 +21,21 @@ namespace {
 using ld = long double;
 const double nan_d = std::numeric_limits<double>::quiet_NaN();
 
+// Two random orthonormal directions in long double: a normal sample a, unitized, and a second
+// normal sample made orthogonal to a (Gram-Schmidt) and unitized. Draws a's three samples, then c's.
+template <class G>
+void random_orthonormal_pair(G& g, ld (&a)[3], ld (&c)[3]) {
+  std::normal_distribution<double> nd;
+  for (auto& x : a) x = nd(g);
+  for (auto& x : c) x = nd(g);
+  const ld la = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+  for (auto& x : a) x /= la;
+  const ld ac = a[0] * c[0] + a[1] * c[1] + a[2] * c[2];
+  for (int i = 0; i < 3; ++i) c[i] -= ac * a[i];
+  const ld lc = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+  for (auto& x : c) x /= lc;
+}
+
 template <class V>
 bool any_nan(const V& v) {
   for (auto c : to_dense(v))
@@ -66,15 +81,9 @@ TEST_CASE("exp and screw_parameters carry a NaN instead of swallowing it", "[bad
 // from the rounded inputs in long double: the rotation about a × b through atan2(|a × b|, a·b).
 template <class T>
 void check_nearly_opposite(std::mt19937& g, ld delta, ld tol) {
-  std::normal_distribution<double> nd;
   for (int trial = 0; trial < 50; ++trial) {
-    ld a[3] = {nd(g), nd(g), nd(g)}, c[3] = {nd(g), nd(g), nd(g)};
-    const ld la = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-    for (auto& x : a) x /= la;
-    const ld ac = a[0] * c[0] + a[1] * c[1] + a[2] * c[2];
-    for (int i = 0; i < 3; ++i) c[i] -= ac * a[i];
-    const ld lc = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
-    for (auto& x : c) x /= lc;
+    ld a[3], c[3];
+    random_orthonormal_pair(g, a, c);
     const ld alpha = std::acos(ld(-1)) - delta;
     // trial 0: axis-aligned directions, exactly representable
     const line<T> k = trial == 0 ? line<T>(1, 0, 0, 0, 0, 0) : line<T>(T(a[0]), T(a[1]), T(a[2]), 0, 0, 0);
@@ -135,16 +144,10 @@ TEST_CASE("line_to_line of lines far from the origin: no rounded moment sum", "[
   }
   std::mt19937_64 g(2026);
   std::uniform_real_distribution<double> u01(0, 1);
-  std::normal_distribution<double> nd;
   double worst = 0;
   for (int trial = 0; trial < 400; ++trial) {
-    ld n[3] = {nd(g), nd(g), nd(g)}, e[3] = {nd(g), nd(g), nd(g)};
-    const ld ln = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    for (auto& x : n) x /= ln;
-    const ld ne = n[0] * e[0] + n[1] * e[1] + n[2] * e[2];
-    for (int i = 0; i < 3; ++i) e[i] -= ne * n[i];
-    const ld le = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
-    for (auto& x : e) x /= le;
+    ld n[3], e[3];
+    random_orthonormal_pair(g, n, e);
     const ld f[3] = {n[1] * e[2] - n[2] * e[1], n[2] * e[0] - n[0] * e[2], n[0] * e[1] - n[1] * e[0]};
     const ld alpha = 1.5707963L * u01(g), h = 40 + 40 * u01(g), d = 2 * u01(g) - 1;
     const ld w[3] = {std::cos(alpha) * e[0] + std::sin(alpha) * f[0], std::cos(alpha) * e[1] + std::sin(alpha) * f[1],
