@@ -10,6 +10,8 @@
 //          motor alone can be hoisted out of the loop: each call does all its work;
 //   columns: rga's batch over point columns, the arrays at a 64-byte boundary (aligned) and 16
 //          bytes past one (offset16).
+//   lanes_point/wide8_pair, wide8_mem, wide16 (AVX-512 builds only): the point in two stages with
+//          the first stage on 8 or 16 lanes (bench/point_map_wide.hpp), candidates not shipped.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -24,6 +26,7 @@
 
 #include "hand_formulas.hpp"
 #include "hand_sse.hpp"
+#include "point_map_wide.hpp"
 
 namespace {
 
@@ -295,6 +298,18 @@ struct line_two_stage_at {
   }
 };
 
+#if RGA_BENCH_WIDE_POINT_MAP
+struct point_wide8_paired {
+  rga::point<float> operator()(const rga::motor<float>& q, const rga::point<float>& p) const { return wide_map::point8_paired(q, p); }
+};
+struct point_wide8_memory {
+  rga::point<float> operator()(const rga::motor<float>& q, const rga::point<float>& p) const { return wide_map::point8_memory(q, p); }
+};
+struct point_wide16 {
+  rga::point<float> operator()(const rga::motor<float>& q, const rga::point<float>& p) const { return wide_map::point16(q, p); }
+};
+#endif
+
 const bool registered = [] {
   register_kind<rga::point<float>, hand::point<float>>("point", &data::pin, &data::pout);
   register_kind<rga::line<float>, hand::line<float>>("line", &data::lin, &data::lout);
@@ -319,6 +334,11 @@ const bool registered = [] {
   register_form<rga::line<float>, line_two_stage_at<item_stage::from_memory>>("line", "two_stage_mem", &data::lin, &data::lout);
 #if defined(__AVX__)
     register_form<rga::line<float>, line_two_stage_at<item_stage::paired>>("line", "two_stage_pair", &data::lin, &data::lout);
+#endif
+#if RGA_BENCH_WIDE_POINT_MAP
+  register_form<rga::point<float>, point_wide8_paired>("point", "wide8_pair", &data::pin, &data::pout);
+  register_form<rga::point<float>, point_wide8_memory>("point", "wide8_mem", &data::pin, &data::pout);
+  register_form<rga::point<float>, point_wide16>("point", "wide16", &data::pin, &data::pout);
 #endif
   const std::string t = "/float/" + std::to_string(n_items);
   using HP = hand::point<float>;
@@ -482,6 +502,12 @@ void lanes_self_check() {
       expect_close<4>("two-stage item stages (plane)", &ga.x, gwant);
       expect_close<6>("two-stage item stages (line)", &la.vx, lwant);
     };
+#if RGA_BENCH_WIDE_POINT_MAP
+    const rga::point<float> w8 = point_wide8_paired{}(d.q, p), w8m = point_wide8_memory{}(d.q, p), w16 = point_wide16{}(d.q, p);
+    expect_close<4>("8-lane map, paired (point)", &w8.x, want);
+    expect_close<4>("8-lane map, from memory (point)", &w8m.x, want);
+    expect_close<4>("16-lane map (point)", &w16.x, want);
+#endif
     each_stage(std::integral_constant<item_stage, item_stage::from_register>{});
     each_stage(std::integral_constant<item_stage, item_stage::from_memory>{});
 #if defined(__AVX__)

@@ -1,0 +1,115 @@
+// Issue 17, candidates measured in bench/lanes.cpp (not shipped): the point map's first stage on
+// 8 and 16 lanes, the motor as one register (AVX-512: two-source permutes of 8 lanes, one-source
+// of 16). From rigid3/two_stage.hpp's map p' = R p + pw t, read column by column with each motor
+// member v_k (k = x, y, z, w) as a broadcast factor (a load from the motor in memory, no shuffle):
+//   R e_j = Σ_k v_k P_jk,   t = Σ_k v_k T_k,
+// where P_jk and T_k are signed members of [vx vy vz vw 2mx 2my 2mz 2mw] (the quaternion form of R:
+// (vw² − |v|²) I + 2 v vᵀ + 2 vw [v]×, each product v_a v_b of an off-diagonal cell taken once in
+// round a and once in round b; t = 2 (vw m + v×m − mw v)):
+//   c0: vx (vx, vy, vz)  + vy (−vy, vx, −vw) + vz (−vz, vw, vx)  + vw (vw, vz, −vy)
+//   c1: vx (vy, −vx, vw) + vy (vx, vy, vz)   + vz (−vw, −vz, vy) + vw (−vz, vw, vx)
+//   c2: vx (vz, −vw, −vx) + vy (vw, vz, −vy) + vz (vx, vy, vz)   + vw (vy, −vx, vw)
+//   t:  vx (−2mw, −2mz, 2my) + vy (2mz, −2mw, −2mx) + vz (−2my, 2mx, −2mw) + vw (2mx, 2my, 2mz)
+// Lane 3 of every column: vx vy − vy vx + vz vw − vw vz, exactly +0, then 1 added for t's (pw's
+// coefficient). So one register of 8 lanes per two columns: 4 permutes, 4 multiplies, 3 adds.
+#pragma once
+
+#include <rga/rga.hpp>
+
+#if defined(__AVX512VL__) && defined(__AVX512F__)
+#define RGA_BENCH_WIDE_POINT_MAP 1
+namespace wide_map {
+
+typedef float v4 __attribute__((vector_size(16)));
+typedef float v8 __attribute__((vector_size(32)));
+typedef float v16 __attribute__((vector_size(64)));
+
+template <class V>
+RGA_ALWAYS_INLINE V splat(float s) {
+  return V{} + s;
+}
+// Source lanes: 0..7 = [vx vy vz vw 2mx 2my 2mz 2mw], 8..15 their negations.
+#define WM_C0X 0, 1, 2, 1
+#define WM_C0Y 9, 0, 11, 8
+#define WM_C0Z 10, 3, 0, 3
+#define WM_C0W 3, 2, 9, 10
+#define WM_C1X 1, 8, 3, 1
+#define WM_C1Y 0, 1, 2, 8
+#define WM_C1Z 11, 10, 1, 3
+#define WM_C1W 10, 3, 0, 10
+#define WM_C2X 2, 11, 8, 1
+#define WM_C2Y 3, 2, 9, 8
+#define WM_C2Z 0, 1, 2, 3
+#define WM_C2W 1, 8, 3, 10
+#define WM_TX 15, 14, 5, 1
+#define WM_TY 6, 15, 12, 8
+#define WM_TZ 13, 4, 15, 3
+#define WM_TW 4, 5, 6, 10
+
+template <class W, int... I, class V>
+RGA_ALWAYS_INLINE W perm(const V& a, const V& b) {
+  W r = __builtin_shufflevector(a, b, I...);
+  rga::detail::lanes::keep_shuffle(r);
+  return r;
+}
+using rga::detail::motion::load_lanes;
+using rga::detail::motion::store_lanes;
+
+struct map8 {
+  v8 a, b;  // [c0 c2], [c1 t] (the pairing of two_stage.hpp's paired item stage)
+};
+RGA_ALWAYS_INLINE map8 point_map8(const rga::motor<float>& q) {
+  const v8 y = load_lanes<v8>(q) * v8{1, 1, 1, 1, 2, 2, 2, 2}, n = -y;
+  const v8 bx = splat<v8>(q.vx), by = splat<v8>(q.vy), bz = splat<v8>(q.vz), bw = splat<v8>(q.vw);
+  map8 k;
+  k.a = v8(bx * perm<v8, WM_C0X, WM_C2X>(y, n) + by * perm<v8, WM_C0Y, WM_C2Y>(y, n)) +
+        v8(bz * perm<v8, WM_C0Z, WM_C2Z>(y, n) + bw * perm<v8, WM_C0W, WM_C2W>(y, n));
+  k.b = v8(v8(bx * perm<v8, WM_C1X, WM_TX>(y, n) + by * perm<v8, WM_C1Y, WM_TY>(y, n)) +
+           v8(bz * perm<v8, WM_C1Z, WM_TZ>(y, n) + bw * perm<v8, WM_C1W, WM_TW>(y, n))) +
+        v8{-0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, 1.0f};
+  return k;
+}
+RGA_ALWAYS_INLINE v4 lo(const v8& w) { return __builtin_shufflevector(w, w, 0, 1, 2, 3); }
+RGA_ALWAYS_INLINE v4 hi(const v8& w) { return __builtin_shufflevector(w, w, 4, 5, 6, 7); }
+
+// The 8-lane map, then the paired item stage ([c0 c2] [x z] + [c1 t] [y w], halves added).
+RGA_ALWAYS_INLINE rga::point<float> point8_paired(const rga::motor<float>& q, const rga::point<float>& p) {
+  const map8 k = point_map8(q);
+  const v4 x = load_lanes<v4>(p);
+  const v8 s = k.a * __builtin_shufflevector(x, x, 0, 0, 0, 0, 2, 2, 2, 2) + k.b * __builtin_shufflevector(x, x, 1, 1, 1, 1, 3, 3, 3, 3);
+  const v4 r = lo(s) + hi(s);
+  rga::point<float> out;
+  store_lanes(out, r);
+  return out;
+}
+// The 8-lane map, then the item stage from memory (4 broadcast loads, 4 multiplies, 3 adds).
+RGA_ALWAYS_INLINE rga::point<float> point8_memory(const rga::motor<float>& q, const rga::point<float>& p) {
+  const map8 k = point_map8(q);
+  const v4 r = v4(lo(k.a) * splat<v4>(p.x) + lo(k.b) * splat<v4>(p.y)) + v4(hi(k.a) * splat<v4>(p.z) + hi(k.b) * splat<v4>(p.w));
+  rga::point<float> out;
+  store_lanes(out, r);
+  return out;
+}
+
+// 16 lanes: [c0 c2 c1 t] in one register from one source [y, −y], then [c0 c2 c1 t] ⊙ [x z y w]
+// (one permute of the point), the 256-bit halves added, then the 128-bit halves.
+RGA_ALWAYS_INLINE rga::point<float> point16(const rga::motor<float>& q, const rga::point<float>& p) {
+  const v8 y = load_lanes<v8>(q) * v8{1, 1, 1, 1, 2, 2, 2, 2};
+  const v16 s = __builtin_shufflevector(y, v8(-y), 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  const v16 bx = splat<v16>(q.vx), by = splat<v16>(q.vy), bz = splat<v16>(q.vz), bw = splat<v16>(q.vw);
+  const v16 k = v16(v16(bx * perm<v16, WM_C0X, WM_C2X, WM_C1X, WM_TX>(s, s) + by * perm<v16, WM_C0Y, WM_C2Y, WM_C1Y, WM_TY>(s, s)) +
+                    v16(bz * perm<v16, WM_C0Z, WM_C2Z, WM_C1Z, WM_TZ>(s, s) + bw * perm<v16, WM_C0W, WM_C2W, WM_C1W, WM_TW>(s, s))) +
+                v16{-0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, 1.0f};
+  const v4 x = load_lanes<v4>(p);
+  const v8 x8 = __builtin_shufflevector(x, x, 0, 1, 2, 3, 0, 1, 2, 3);  // two steps: one step from 4 lanes to 16
+  const v16 x16 = __builtin_shufflevector(x8, x8, 0, 1, 2, 3, 4, 5, 6, 7, 0, 1, 2, 3, 4, 5, 6, 7);  // went through memory
+  const v16 u = k * perm<v16, 0, 0, 0, 0, 2, 2, 2, 2, 1, 1, 1, 1, 3, 3, 3, 3>(x16, x16);
+  const v8 h = v8(__builtin_shufflevector(u, u, 0, 1, 2, 3, 4, 5, 6, 7)) + v8(__builtin_shufflevector(u, u, 8, 9, 10, 11, 12, 13, 14, 15));
+  const v4 r = lo(h) + hi(h);
+  rga::point<float> out;
+  store_lanes(out, r);
+  return out;
+}
+
+}  // namespace wide_map
+#endif
