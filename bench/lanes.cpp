@@ -308,6 +308,9 @@ struct point_wide8_memory {
 struct point_wide16 {
   rga::point<float> operator()(const rga::motor<float>& q, const rga::point<float>& p) const { return wide_map::point16(q, p); }
 };
+struct point_wide16_memory {
+  rga::point<float> operator()(const rga::motor<float>& q, const rga::point<float>& p) const { return wide_map::point16_memory(q, p); }
+};
 #endif
 
 const bool registered = [] {
@@ -339,6 +342,7 @@ const bool registered = [] {
   register_form<rga::point<float>, point_wide8_paired>("point", "wide8_pair", &data::pin, &data::pout);
   register_form<rga::point<float>, point_wide8_memory>("point", "wide8_mem", &data::pin, &data::pout);
   register_form<rga::point<float>, point_wide16>("point", "wide16", &data::pin, &data::pout);
+  register_form<rga::point<float>, point_wide16_memory>("point", "wide16_mem", &data::pin, &data::pout);
 #endif
   const std::string t = "/float/" + std::to_string(n_items);
   using HP = hand::point<float>;
@@ -503,7 +507,9 @@ void lanes_self_check() {
       expect_close<6>("two-stage item stages (line)", &la.vx, lwant);
     };
 #if RGA_BENCH_WIDE_POINT_MAP
-    const rga::point<float> w8 = point_wide8_paired{}(d.q, p), w8m = point_wide8_memory{}(d.q, p), w16 = point_wide16{}(d.q, p);
+    const rga::point<float> w8 = point_wide8_paired{}(d.q, p), w8m = point_wide8_memory{}(d.q, p), w16 = point_wide16{}(d.q, p),
+                            w16m = point_wide16_memory{}(d.q, p);
+    expect_close<4>("16-lane map, from memory (point)", &w16m.x, want);
     expect_close<4>("8-lane map, paired (point)", &w8.x, want);
     expect_close<4>("8-lane map, from memory (point)", &w8m.x, want);
     expect_close<4>("16-lane map (point)", &w16.x, want);

@@ -14,6 +14,9 @@
 // coefficient). So one register of 8 lanes per two columns: 4 permutes, 4 multiplies, 3 adds.
 #pragma once
 
+#include <cstring>
+#include <utility>
+
 #include <rga/rga.hpp>
 
 #if defined(__AVX512VL__) && defined(__AVX512F__)
@@ -24,9 +27,19 @@ typedef float v4 __attribute__((vector_size(16)));
 typedef float v8 __attribute__((vector_size(32)));
 typedef float v16 __attribute__((vector_size(64)));
 
+// s in every lane (not V{} + s: that adds +0 first, a scalar add, then broadcasts from a register)
 template <class V>
 RGA_ALWAYS_INLINE V splat(float s) {
-  return V{} + s;
+  return [&]<std::size_t... I>(std::index_sequence<I...>) { return V{((void)I, s)...}; }(std::make_index_sequence<sizeof(V) / 4>{});
+}
+// A motor member broadcast, read as bytes (as load_lanes reads): a float member read is typed, and
+// g++ hoists it out of bench/lanes.cpp's large loop (its stores are of points, which by the
+// aliasing rules cannot change a motor's members), which the row means to prevent.
+template <class V>
+RGA_ALWAYS_INLINE V splat_member(const float& m) {
+  float s;
+  std::memcpy(&s, &m, sizeof s);
+  return splat<V>(s);
 }
 // Source lanes: 0..7 = [vx vy vz vw 2mx 2my 2mz 2mw], 8..15 their negations.
 #define WM_C0X 0, 1, 2, 1
@@ -60,7 +73,7 @@ struct map8 {
 };
 RGA_ALWAYS_INLINE map8 point_map8(const rga::motor<float>& q) {
   const v8 y = load_lanes<v8>(q) * v8{1, 1, 1, 1, 2, 2, 2, 2}, n = -y;
-  const v8 bx = splat<v8>(q.vx), by = splat<v8>(q.vy), bz = splat<v8>(q.vz), bw = splat<v8>(q.vw);
+  const v8 bx = splat_member<v8>(q.vx), by = splat_member<v8>(q.vy), bz = splat_member<v8>(q.vz), bw = splat_member<v8>(q.vw);
   map8 k;
   k.a = v8(bx * perm<v8, WM_C0X, WM_C2X>(y, n) + by * perm<v8, WM_C0Y, WM_C2Y>(y, n)) +
         v8(bz * perm<v8, WM_C0Z, WM_C2Z>(y, n) + bw * perm<v8, WM_C0W, WM_C2W>(y, n));
@@ -93,19 +106,36 @@ RGA_ALWAYS_INLINE rga::point<float> point8_memory(const rga::motor<float>& q, co
 
 // 16 lanes: [c0 c2 c1 t] in one register from one source [y, −y], then [c0 c2 c1 t] ⊙ [x z y w]
 // (one permute of the point), the 256-bit halves added, then the 128-bit halves.
-RGA_ALWAYS_INLINE rga::point<float> point16(const rga::motor<float>& q, const rga::point<float>& p) {
-  const v8 y = load_lanes<v8>(q) * v8{1, 1, 1, 1, 2, 2, 2, 2};
-  const v16 s = __builtin_shufflevector(y, v8(-y), 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-  const v16 bx = splat<v16>(q.vx), by = splat<v16>(q.vy), bz = splat<v16>(q.vz), bw = splat<v16>(q.vw);
-  const v16 k = v16(v16(bx * perm<v16, WM_C0X, WM_C2X, WM_C1X, WM_TX>(s, s) + by * perm<v16, WM_C0Y, WM_C2Y, WM_C1Y, WM_TY>(s, s)) +
+// [c0 c2 c1 t] in one register of 16 lanes, from one source [y, −y].
+RGA_ALWAYS_INLINE v16 point_map16(const rga::motor<float>& q) {
+  // [y, −y] as one multiply of the motor read twice (a 256-bit broadcast load)
+  const v8 m = load_lanes<v8>(q);
+  const v16 s = v16(__builtin_shufflevector(m, m, 0, 1, 2, 3, 4, 5, 6, 7, 0, 1, 2, 3, 4, 5, 6, 7)) *
+                v16{1, 1, 1, 1, 2, 2, 2, 2, -1, -1, -1, -1, -2, -2, -2, -2};
+  const v16 bx = splat_member<v16>(q.vx), by = splat_member<v16>(q.vy), bz = splat_member<v16>(q.vz), bw = splat_member<v16>(q.vw);
+  return v16(v16(bx * perm<v16, WM_C0X, WM_C2X, WM_C1X, WM_TX>(s, s) + by * perm<v16, WM_C0Y, WM_C2Y, WM_C1Y, WM_TY>(s, s)) +
                     v16(bz * perm<v16, WM_C0Z, WM_C2Z, WM_C1Z, WM_TZ>(s, s) + bw * perm<v16, WM_C0W, WM_C2W, WM_C1W, WM_TW>(s, s))) +
                 v16{-0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, 1.0f};
+}
+RGA_ALWAYS_INLINE rga::point<float> point16(const rga::motor<float>& q, const rga::point<float>& p) {
+  const v16 k = point_map16(q);
   const v4 x = load_lanes<v4>(p);
   const v8 x8 = __builtin_shufflevector(x, x, 0, 1, 2, 3, 0, 1, 2, 3);  // two steps: one step from 4 lanes to 16
   const v16 x16 = __builtin_shufflevector(x8, x8, 0, 1, 2, 3, 4, 5, 6, 7, 0, 1, 2, 3, 4, 5, 6, 7);  // went through memory
   const v16 u = k * perm<v16, 0, 0, 0, 0, 2, 2, 2, 2, 1, 1, 1, 1, 3, 3, 3, 3>(x16, x16);
   const v8 h = v8(__builtin_shufflevector(u, u, 0, 1, 2, 3, 4, 5, 6, 7)) + v8(__builtin_shufflevector(u, u, 8, 9, 10, 11, 12, 13, 14, 15));
   const v4 r = lo(h) + hi(h);
+  rga::point<float> out;
+  store_lanes(out, r);
+  return out;
+}
+// The 16-lane map, its columns taken out once (three extracts, in the first stage), then the item
+// stage from memory (4 broadcast loads, 4 multiplies, 3 adds).
+RGA_ALWAYS_INLINE rga::point<float> point16_memory(const rga::motor<float>& q, const rga::point<float>& p) {
+  const v16 k = point_map16(q);
+  const v4 c0 = __builtin_shufflevector(k, k, 0, 1, 2, 3), c2 = __builtin_shufflevector(k, k, 4, 5, 6, 7),
+           c1 = __builtin_shufflevector(k, k, 8, 9, 10, 11), t = __builtin_shufflevector(k, k, 12, 13, 14, 15);
+  const v4 r = v4(c0 * splat<v4>(p.x) + c1 * splat<v4>(p.y)) + v4(c2 * splat<v4>(p.z) + t * splat<v4>(p.w));
   rga::point<float> out;
   store_lanes(out, r);
   return out;
