@@ -308,6 +308,14 @@ struct point_wide8_memory {
 struct point_wide16 {
   rga::point<float> operator()(const rga::motor<float>& q, const rga::point<float>& p) const { return wide_map::point16(q, p); }
 };
+struct point_wide16_bcast {
+  rga::point<float> operator()(const rga::motor<float>& q, const rga::point<float>& p) const { return wide_map::point16_bcast(q, p); }
+};
+struct point_wide16_bcast_memory {
+  rga::point<float> operator()(const rga::motor<float>& q, const rga::point<float>& p) const {
+    return wide_map::point16_bcast_memory(q, p);
+  }
+};
 struct point_wide16_memory {
   rga::point<float> operator()(const rga::motor<float>& q, const rga::point<float>& p) const { return wide_map::point16_memory(q, p); }
 };
@@ -343,6 +351,8 @@ const bool registered = [] {
   register_form<rga::point<float>, point_wide8_memory>("point", "wide8_mem", &data::pin, &data::pout);
   register_form<rga::point<float>, point_wide16>("point", "wide16", &data::pin, &data::pout);
   register_form<rga::point<float>, point_wide16_memory>("point", "wide16_mem", &data::pin, &data::pout);
+  register_form<rga::point<float>, point_wide16_bcast>("point", "wide16_bcast", &data::pin, &data::pout);
+  register_form<rga::point<float>, point_wide16_bcast_memory>("point", "wide16_bcast_mem", &data::pin, &data::pout);
 #endif
   const std::string t = "/float/" + std::to_string(n_items);
   using HP = hand::point<float>;
@@ -510,6 +520,10 @@ void lanes_self_check() {
     const rga::point<float> w8 = point_wide8_paired{}(d.q, p), w8m = point_wide8_memory{}(d.q, p), w16 = point_wide16{}(d.q, p),
                             w16m = point_wide16_memory{}(d.q, p);
     expect_close<4>("16-lane map, from memory (point)", &w16m.x, want);
+    const rga::point<float> w16b = point_wide16_bcast{}(d.q, p);
+    expect_close<4>("16-lane map, broadcast loads (point)", &w16b.x, want);
+    const rga::point<float> w16bm = point_wide16_bcast_memory{}(d.q, p);
+    expect_close<4>("16-lane map, broadcast loads, from memory (point)", &w16bm.x, want);
     expect_close<4>("8-lane map, paired (point)", &w8.x, want);
     expect_close<4>("8-lane map, from memory (point)", &w8m.x, want);
     expect_close<4>("16-lane map (point)", &w16.x, want);

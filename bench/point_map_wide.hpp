@@ -11,8 +11,16 @@
 //   c2: vx (vz, −vw, −vx) + vy (vw, vz, −vy) + vz (vx, vy, vz)   + vw (vy, −vx, vw)
 //   t:  vx (−2mw, −2mz, 2my) + vy (2mz, −2mw, −2mx) + vz (−2my, 2mx, −2mw) + vw (2mx, 2my, 2mz)
 // Lane 3 of every column: vx vy − vy vx + vz vw − vw vz, exactly +0, then 1 added for t's (pw's
-// coefficient). So one register of 8 lanes per two columns: 4 permutes, 4 multiplies, 3 adds.
+// coefficient). So one register of 8 lanes per two columns: 4 permutes, 4 multiplies, 3 adds; or
+// all four columns in one of 16 lanes, 4 permutes of [y, −y] for the whole map.
+// Rows (bench/lanes.cpp lanes_point/…, small and _large): wide8_pair, wide8_mem (8 lanes, item
+// stage paired or from memory), wide16 (16 lanes, the item stage in the register), wide16_mem,
+// wide16_bcast and wide16_bcast_mem (the same with the motor and point duplications as broadcast
+// loads: 17 and 19 vector instructions per call, the fewest of any two-stage form here, against the
+// SSE baseline's 18). docs/benchmarks.md has the counts and figures.
 #pragma once
+
+#include <immintrin.h>
 
 #include <cstring>
 #include <utility>
@@ -129,6 +137,40 @@ RGA_ALWAYS_INLINE rga::point<float> point16(const rga::motor<float>& q, const rg
   store_lanes(out, r);
   return out;
 }
+// The same with both 128- and 256-bit duplications as broadcast loads (intrinsics, the zero-masked ones: the others
+// trip g++ 12's -Wmaybe-uninitialized in its own header; g++ emits a
+// load and a shuffle for the vector-extension forms above): the motor read as [q, q], the point as
+// [p, p, p, p].
+RGA_ALWAYS_INLINE v16 point_map16_bcast(const rga::motor<float>& q) {
+  const v16 s = v16(_mm512_castpd_ps(_mm512_maskz_broadcast_f64x4(0xff, _mm256_loadu_pd(reinterpret_cast<const double*>(&q))))) *
+                v16{1, 1, 1, 1, 2, 2, 2, 2, -1, -1, -1, -1, -2, -2, -2, -2};
+  const v16 bx = splat_member<v16>(q.vx), by = splat_member<v16>(q.vy), bz = splat_member<v16>(q.vz), bw = splat_member<v16>(q.vw);
+  return v16(v16(bx * perm<v16, WM_C0X, WM_C2X, WM_C1X, WM_TX>(s, s) + by * perm<v16, WM_C0Y, WM_C2Y, WM_C1Y, WM_TY>(s, s)) +
+             v16(bz * perm<v16, WM_C0Z, WM_C2Z, WM_C1Z, WM_TZ>(s, s) + bw * perm<v16, WM_C0W, WM_C2W, WM_C1W, WM_TW>(s, s))) +
+         v16{-0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, 1.0f};
+}
+RGA_ALWAYS_INLINE rga::point<float> point16_bcast(const rga::motor<float>& q, const rga::point<float>& p) {
+  const v16 k = point_map16_bcast(q);
+  const v16 x16 = v16(_mm512_maskz_broadcast_f32x4(0xffff, _mm_loadu_ps(&p.x)));
+  const v16 u = k * perm<v16, 0, 0, 0, 0, 2, 2, 2, 2, 1, 1, 1, 1, 3, 3, 3, 3>(x16, x16);
+  const v8 h = v8(__builtin_shufflevector(u, u, 0, 1, 2, 3, 4, 5, 6, 7)) + v8(__builtin_shufflevector(u, u, 8, 9, 10, 11, 12, 13, 14, 15));
+  const v4 r = lo(h) + hi(h);
+  rga::point<float> out;
+  store_lanes(out, r);
+  return out;
+}
+
+// The broadcast-load map, then the item stage from memory (the columns taken out in the first stage).
+RGA_ALWAYS_INLINE rga::point<float> point16_bcast_memory(const rga::motor<float>& q, const rga::point<float>& p) {
+  const v16 k = point_map16_bcast(q);
+  const v4 c0 = __builtin_shufflevector(k, k, 0, 1, 2, 3), c2 = __builtin_shufflevector(k, k, 4, 5, 6, 7),
+           c1 = __builtin_shufflevector(k, k, 8, 9, 10, 11), t = __builtin_shufflevector(k, k, 12, 13, 14, 15);
+  const v4 r = v4(c0 * splat<v4>(p.x) + c1 * splat<v4>(p.y)) + v4(c2 * splat<v4>(p.z) + t * splat<v4>(p.w));
+  rga::point<float> out;
+  store_lanes(out, r);
+  return out;
+}
+
 // The 16-lane map, its columns taken out once (three extracts, in the first stage), then the item
 // stage from memory (4 broadcast loads, 4 multiplies, 3 adds).
 RGA_ALWAYS_INLINE rga::point<float> point16_memory(const rga::motor<float>& q, const rga::point<float>& p) {
