@@ -524,6 +524,11 @@ void lanes_self_check() {
     expect_close<4>("16-lane map, broadcast loads (point)", &w16b.x, want);
     const rga::point<float> w16bm = point_wide16_bcast_memory{}(d.q, p);
     expect_close<4>("16-lane map, broadcast loads, from memory (point)", &w16bm.x, want);
+    for (const rga::point<float>* w : {&w8, &w8m, &w16, &w16m, &w16b, &w16bm})
+      if (!(w->w == p.w)) {  // the map's lane 3 is exact (bench/point_map_wide.hpp)
+        std::fprintf(stderr, "rga_bench_lanes self-check FAILED: a wide point map changed pw\n");
+        std::abort();
+      }
     expect_close<4>("8-lane map, paired (point)", &w8.x, want);
     expect_close<4>("8-lane map, from memory (point)", &w8m.x, want);
     expect_close<4>("16-lane map (point)", &w16.x, want);

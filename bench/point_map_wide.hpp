@@ -10,8 +10,9 @@
 //   c1: vx (vy, −vx, vw) + vy (vx, vy, vz)   + vz (−vw, −vz, vy) + vw (−vz, vw, vx)
 //   c2: vx (vz, −vw, −vx) + vy (vw, vz, −vy) + vz (vx, vy, vz)   + vw (vy, −vx, vw)
 //   t:  vx (−2mw, −2mz, 2my) + vy (2mz, −2mw, −2mx) + vz (−2my, 2mx, −2mw) + vw (2mx, 2my, 2mz)
-// Lane 3 of every column: vx vy − vy vx + vz vw − vw vz, exactly +0, then 1 added for t's (pw's
-// coefficient). So one register of 8 lanes per two columns: 4 permutes, 4 multiplies, 3 adds; or
+// Lane 3 of every column: four products with the source's zero lane, so ±0 with or without
+// multiply-add contraction (a cancellation such as vx vy − vy vx is not exact once contracted), then
+// 1 added for t's (pw's coefficient): p'w = pw exactly. So one register of 8 lanes per two columns: 4 permutes, 4 multiplies, 3 adds; or
 // all four columns in one of 16 lanes, 4 permutes of [y, −y] for the whole map.
 // Rows (bench/lanes.cpp lanes_point/…, small and _large): wide8_pair, wide8_mem (8 lanes, item
 // stage paired or from memory), wide16 (16 lanes, the item stage in the register), wide16_mem,
@@ -49,23 +50,24 @@ RGA_ALWAYS_INLINE V splat_member(const float& m) {
   std::memcpy(&s, &m, sizeof s);
   return splat<V>(s);
 }
-// Source lanes: 0..7 = [vx vy vz vw 2mx 2my 2mz 2mw], 8..15 their negations.
-#define WM_C0X 0, 1, 2, 1
-#define WM_C0Y 9, 0, 11, 8
-#define WM_C0Z 10, 3, 0, 3
-#define WM_C0W 3, 2, 9, 10
-#define WM_C1X 1, 8, 3, 1
-#define WM_C1Y 0, 1, 2, 8
-#define WM_C1Z 11, 10, 1, 3
-#define WM_C1W 10, 3, 0, 10
-#define WM_C2X 2, 11, 8, 1
-#define WM_C2Y 3, 2, 9, 8
-#define WM_C2Z 0, 1, 2, 3
-#define WM_C2W 1, 8, 3, 10
-#define WM_TX 15, 14, 5, 1
-#define WM_TY 6, 15, 12, 8
-#define WM_TZ 13, 4, 15, 3
-#define WM_TW 4, 5, 6, 10
+// Source lanes: 0..7 = [vx vy vz vw 2mx 2my 2mz 0], 8..15 = −[vx vy vz vw 2mx 2my 2mz 2mw] (+2mw is
+// never a factor; its lane is the zero every column's lane 3 takes).
+#define WM_C0X 0, 1, 2, 7
+#define WM_C0Y 9, 0, 11, 7
+#define WM_C0Z 10, 3, 0, 7
+#define WM_C0W 3, 2, 9, 7
+#define WM_C1X 1, 8, 3, 7
+#define WM_C1Y 0, 1, 2, 7
+#define WM_C1Z 11, 10, 1, 7
+#define WM_C1W 10, 3, 0, 7
+#define WM_C2X 2, 11, 8, 7
+#define WM_C2Y 3, 2, 9, 7
+#define WM_C2Z 0, 1, 2, 7
+#define WM_C2W 1, 8, 3, 7
+#define WM_TX 15, 14, 5, 7
+#define WM_TY 6, 15, 12, 7
+#define WM_TZ 13, 4, 15, 7
+#define WM_TW 4, 5, 6, 7
 
 template <class W, int... I, class V>
 RGA_ALWAYS_INLINE W perm(const V& a, const V& b) {
@@ -80,7 +82,7 @@ struct map8 {
   v8 a, b;  // [c0 c2], [c1 t] (the pairing of two_stage.hpp's paired item stage)
 };
 RGA_ALWAYS_INLINE map8 point_map8(const rga::motor<float>& q) {
-  const v8 y = load_lanes<v8>(q) * v8{1, 1, 1, 1, 2, 2, 2, 2}, n = -y;
+  const v8 m = load_lanes<v8>(q), y = m * v8{1, 1, 1, 1, 2, 2, 2, 0}, n = m * v8{-1, -1, -1, -1, -2, -2, -2, -2};
   const v8 bx = splat_member<v8>(q.vx), by = splat_member<v8>(q.vy), bz = splat_member<v8>(q.vz), bw = splat_member<v8>(q.vw);
   map8 k;
   k.a = v8(bx * perm<v8, WM_C0X, WM_C2X>(y, n) + by * perm<v8, WM_C0Y, WM_C2Y>(y, n)) +
@@ -119,7 +121,7 @@ RGA_ALWAYS_INLINE v16 point_map16(const rga::motor<float>& q) {
   // [y, −y] as one multiply of the motor read twice (a 256-bit broadcast load)
   const v8 m = load_lanes<v8>(q);
   const v16 s = v16(__builtin_shufflevector(m, m, 0, 1, 2, 3, 4, 5, 6, 7, 0, 1, 2, 3, 4, 5, 6, 7)) *
-                v16{1, 1, 1, 1, 2, 2, 2, 2, -1, -1, -1, -1, -2, -2, -2, -2};
+                v16{1, 1, 1, 1, 2, 2, 2, 0, -1, -1, -1, -1, -2, -2, -2, -2};
   const v16 bx = splat_member<v16>(q.vx), by = splat_member<v16>(q.vy), bz = splat_member<v16>(q.vz), bw = splat_member<v16>(q.vw);
   return v16(v16(bx * perm<v16, WM_C0X, WM_C2X, WM_C1X, WM_TX>(s, s) + by * perm<v16, WM_C0Y, WM_C2Y, WM_C1Y, WM_TY>(s, s)) +
                     v16(bz * perm<v16, WM_C0Z, WM_C2Z, WM_C1Z, WM_TZ>(s, s) + bw * perm<v16, WM_C0W, WM_C2W, WM_C1W, WM_TW>(s, s))) +
@@ -143,7 +145,7 @@ RGA_ALWAYS_INLINE rga::point<float> point16(const rga::motor<float>& q, const rg
 // [p, p, p, p].
 RGA_ALWAYS_INLINE v16 point_map16_bcast(const rga::motor<float>& q) {
   const v16 s = v16(_mm512_castpd_ps(_mm512_maskz_broadcast_f64x4(0xff, _mm256_loadu_pd(reinterpret_cast<const double*>(&q))))) *
-                v16{1, 1, 1, 1, 2, 2, 2, 2, -1, -1, -1, -1, -2, -2, -2, -2};
+                v16{1, 1, 1, 1, 2, 2, 2, 0, -1, -1, -1, -1, -2, -2, -2, -2};
   const v16 bx = splat_member<v16>(q.vx), by = splat_member<v16>(q.vy), bz = splat_member<v16>(q.vz), bw = splat_member<v16>(q.vw);
   return v16(v16(bx * perm<v16, WM_C0X, WM_C2X, WM_C1X, WM_TX>(s, s) + by * perm<v16, WM_C0Y, WM_C2Y, WM_C1Y, WM_TY>(s, s)) +
              v16(bz * perm<v16, WM_C0Z, WM_C2Z, WM_C1Z, WM_TZ>(s, s) + bw * perm<v16, WM_C0W, WM_C2W, WM_C1W, WM_TW>(s, s))) +
