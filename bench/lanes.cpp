@@ -316,6 +316,11 @@ struct point_wide16_bcast_memory {
     return wide_map::point16_bcast_memory(q, p);
   }
 };
+struct point_wide16_bcast_paired {
+  rga::point<float> operator()(const rga::motor<float>& q, const rga::point<float>& p) const {
+    return wide_map::point16_bcast_paired(q, p);
+  }
+};
 struct point_wide16_memory {
   rga::point<float> operator()(const rga::motor<float>& q, const rga::point<float>& p) const { return wide_map::point16_memory(q, p); }
 };
@@ -353,6 +358,7 @@ const bool registered = [] {
   register_form<rga::point<float>, point_wide16_memory>("point", "wide16_mem", &data::pin, &data::pout);
   register_form<rga::point<float>, point_wide16_bcast>("point", "wide16_bcast", &data::pin, &data::pout);
   register_form<rga::point<float>, point_wide16_bcast_memory>("point", "wide16_bcast_mem", &data::pin, &data::pout);
+  register_form<rga::point<float>, point_wide16_bcast_paired>("point", "wide16_bcast_pair", &data::pin, &data::pout);
 #endif
   const std::string t = "/float/" + std::to_string(n_items);
   using HP = hand::point<float>;
@@ -524,7 +530,9 @@ void lanes_self_check() {
     expect_close<4>("16-lane map, broadcast loads (point)", &w16b.x, want);
     const rga::point<float> w16bm = point_wide16_bcast_memory{}(d.q, p);
     expect_close<4>("16-lane map, broadcast loads, from memory (point)", &w16bm.x, want);
-    for (const rga::point<float>* w : {&w8, &w8m, &w16, &w16m, &w16b, &w16bm})
+    const rga::point<float> w16bp = point_wide16_bcast_paired{}(d.q, p);
+    expect_close<4>("16-lane map, broadcast loads, paired (point)", &w16bp.x, want);
+    for (const rga::point<float>* w : {&w8, &w8m, &w16, &w16m, &w16b, &w16bm, &w16bp})
       if (!(w->w == p.w)) {  // the map's lane 3 is exact (bench/point_map_wide.hpp)
         std::fprintf(stderr, "rga_bench_lanes self-check FAILED: a wide point map changed pw\n");
         std::abort();

@@ -18,7 +18,8 @@
 // stage paired or from memory), wide16 (16 lanes, the item stage in the register), wide16_mem,
 // wide16_bcast and wide16_bcast_mem (the same with the motor and point duplications as broadcast
 // loads: 17 and 19 vector instructions per call, the fewest of any two-stage form here, against the
-// SSE baseline's 18). docs/benchmarks.md has the counts and figures.
+// SSE baseline's 18), wide16_bcast_pair (its item stage on 8 lanes from merge-masked broadcast
+// loads, 16). docs/benchmarks.md has the counts and figures.
 #pragma once
 
 #include <immintrin.h>
@@ -168,6 +169,22 @@ RGA_ALWAYS_INLINE rga::point<float> point16_bcast_memory(const rga::motor<float>
   const v4 c0 = __builtin_shufflevector(k, k, 0, 1, 2, 3), c2 = __builtin_shufflevector(k, k, 4, 5, 6, 7),
            c1 = __builtin_shufflevector(k, k, 8, 9, 10, 11), t = __builtin_shufflevector(k, k, 12, 13, 14, 15);
   const v4 r = v4(c0 * splat<v4>(p.x) + c1 * splat<v4>(p.y)) + v4(c2 * splat<v4>(p.z) + t * splat<v4>(p.w));
+  rga::point<float> out;
+  store_lanes(out, r);
+  return out;
+}
+
+// The broadcast-load map, then a paired item stage whose operands are broadcast loads:
+// [c0 c2] ⊙ [x x x x z z z z] + [c1 t] ⊙ [y y y y w w w w], each operand a broadcast load and a
+// merge-masked one (AVX-512VL), the halves added; the map's halves taken apart once (one extract).
+RGA_ALWAYS_INLINE rga::point<float> point16_bcast_paired(const rga::motor<float>& q, const rga::point<float>& p) {
+  const v16 k = point_map16_bcast(q);
+  const v8 a = __builtin_shufflevector(k, k, 0, 1, 2, 3, 4, 5, 6, 7), b = __builtin_shufflevector(k, k, 8, 9, 10, 11, 12, 13, 14, 15);
+  const auto pair_of = [](const float& lo, const float& hi) {
+    return v8(_mm256_mask_broadcastss_ps(_mm256_broadcastss_ps(_mm_load_ss(&lo)), 0xf0, _mm_load_ss(&hi)));
+  };
+  const v8 s8 = a * pair_of(p.x, p.z) + b * pair_of(p.y, p.w);
+  const v4 r = lo(s8) + hi(s8);
   rga::point<float> out;
   store_lanes(out, r);
   return out;
