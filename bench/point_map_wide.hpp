@@ -12,13 +12,13 @@
 //   t:  vx (−2mw, −2mz, 2my) + vy (2mz, −2mw, −2mx) + vz (−2my, 2mx, −2mw) + vw (2mx, 2my, 2mz)
 // Lane 3 of every column: four products with the source's zero lane, so ±0 with or without
 // multiply-add contraction (a cancellation such as vx vy − vy vx is not exact once contracted), then
-// 1 added for t's (pw's coefficient): p'w = pw exactly. So one register of 8 lanes per two columns: 4 permutes, 4 multiplies, 3 adds; or
-// all four columns in one of 16 lanes, 4 permutes of [y, −y] for the whole map.
+// 1 added for t's (pw's coefficient): p'w = pw exactly. So one register of 8 lanes per two
+// columns: 4 permutes, 4 multiplies, 3 adds; or all four columns in one of 16 lanes, 4 permutes of
+// [y, −y] for the whole map.
 // Rows (bench/lanes.cpp lanes_point/…, small and _large): wide8_pair, wide8_mem (8 lanes, item
 // stage paired or from memory), wide16 (16 lanes, the item stage in the register), wide16_mem,
 // wide16_bcast and wide16_bcast_mem (the same with the motor and point duplications as broadcast
-// loads: 17 and 19 vector instructions per call, the fewest of any two-stage form here, against the
-// SSE baseline's 18), wide16_bcast_pair (its item stage on 8 lanes from merge-masked broadcast
+// loads: 17 and 19 vector instructions per call, against the SSE baseline's 18), wide16_bcast_pair (its item stage on 8 lanes from merge-masked broadcast
 // loads, 16). docs/benchmarks.md has the counts and figures.
 #pragma once
 
