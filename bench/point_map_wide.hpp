@@ -18,8 +18,9 @@
 // Rows (bench/lanes.cpp lanes_point/…, small and _large): wide8_pair, wide8_mem (8 lanes, item
 // stage paired or from memory), wide16 (16 lanes, the item stage in the register), wide16_mem,
 // wide16_bcast and wide16_bcast_mem (the same with the motor and point duplications as broadcast
-// loads: 17 and 19 vector instructions per call, against the SSE baseline's 18), wide16_bcast_pair (its item stage on 8 lanes from merge-masked broadcast
-// loads, 16). docs/benchmarks.md has the counts and figures.
+// loads: 17 and 19 vector instructions per call, against the SSE baseline's 18), wide16_bcast_pair
+// (its item stage on 8 lanes from merge-masked broadcast loads, 16). docs/benchmarks.md has the
+// counts and figures.
 #pragma once
 
 #include <immintrin.h>
