@@ -23,14 +23,14 @@
 // counts and figures.
 #pragma once
 
-#include <immintrin.h>
-
 #include <cstring>
 #include <utility>
 
 #include <rga/rga.hpp>
 
 #if defined(__AVX512VL__) && defined(__AVX512F__)
+#include <immintrin.h>
+
 #define RGA_BENCH_WIDE_POINT_MAP 1
 namespace wide_map {
 
