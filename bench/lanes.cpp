@@ -71,8 +71,15 @@ rga::motor<float> random_motor(rng& r) {
   }
 }
 
+// The motor as the large function's first operand where the items are motors too (large reads
+// q[i] when Q is the item type).
+struct boxed_motor {
+  rga::motor<float> q;
+};
+
 struct data {
   rga::motor<float> q;
+  boxed_motor qbox;
   hand::motor<float> hq;
   buffer pin{4 * n_items, 0}, pout{4 * n_items, 0}, lin{6 * n_items, 0}, lout{6 * n_items, 0}, gin{4 * n_items, 0},
       gout{4 * n_items, 0}, ma{8 * n_items, 0}, mb{8 * n_items, 0}, mc{8 * n_items, 0};
@@ -81,6 +88,7 @@ struct data {
     rng r(1717);
     q = random_motor(r);
     hq = {q.vx, q.vy, q.vz, q.vw, q.mx, q.my, q.mz, q.mw};
+    qbox.q = q;
     for (std::size_t k = 0; k < 12; ++k) cols.push_back(new buffer(n_items, k < 6 ? 0 : 16));
     for (std::size_t i = 0; i < n_items; ++i) {
       const rga::point<float> p = random_point(r);
@@ -273,6 +281,45 @@ struct line_two_stage {
   }
 };
 
+// rga::sandwich's two forms for a float motor, timed directly whatever sandwich itself runs: the
+// quadratic lane form (expr/quadratic_lanes.hpp) and the scalar fused kernel (sandwich_operator).
+template <class U>
+struct sandwich_quadratic {
+  RGA_ALWAYS_INLINE U operator()(const rga::motor<float>& q, const U& x) const {
+    using M = rga::motor<float>;
+    using plan = rga::detail::sandwich_plan<rga::rigid3, rga::shape_of<M>, rga::shape_of<U>>;
+    return U(plan::template eval_quadratic_lanes<float, float, rga::detail::memory_positions<M>>(q, x));
+  }
+};
+template <class U>
+struct sandwich_fused {
+  RGA_ALWAYS_INLINE U operator()(const rga::motor<float>& q, const U& x) const {
+    return U(rga::sandwich_operator<rga::rigid3, float, rga::shape_of<rga::motor<float>>, rga::shape_of<U>>(q)(x));
+  }
+};
+
+struct sandwich_chosen {
+  rga::motor<float> operator()(const rga::motor<float>& q, const rga::motor<float>& x) const {
+    return rga::motor<float>(rga::sandwich(q, x));
+  }
+};
+template <class F>
+void register_motor_sandwich(const char* variant) {
+  using M = rga::motor<float>;
+  const std::string g = std::string("lanes_motor_sandwich/") + variant, t = "/float/" + std::to_string(n_items);
+  reg(g + t, [](benchmark::State& st) {
+    auto& d = the_data();
+    const M q = d.q;
+    timed(st, [&] { each(items<M>(d.ma), items<M>(d.mc), n_items, [q](const M& x) { return F{}(q, x); }); });
+  });
+  reg(g + "_large" + t, [](benchmark::State& st) {
+    auto& d = the_data();
+    timed(st, [&] {
+      sink = large(&d.qbox, items<M>(d.ma), items<M>(d.mc), n_items, [](const boxed_motor& b, const M& x) { return F{}(b.q, x); });
+    });
+  });
+}
+
 // The two-stage forms with each way of taking the operand in the per-item stage
 // (rigid3/two_stage.hpp's item_stage; the rule picks one per kind and target for transform()).
 using rga::detail::motion::item_stage;
@@ -320,7 +367,17 @@ const bool registered = [] {
 #if defined(__AVX__)
     register_form<rga::line<float>, line_two_stage_at<item_stage::paired>>("line", "two_stage_pair", &data::lin, &data::lout);
 #endif
+  register_form<rga::point<float>, sandwich_quadratic<rga::point<float>>>("point", "sandwich_quadratic", &data::pin, &data::pout);
+  register_form<rga::point<float>, sandwich_fused<rga::point<float>>>("point", "sandwich_fused", &data::pin, &data::pout);
+  register_form<rga::line<float>, sandwich_quadratic<rga::line<float>>>("line", "sandwich_quadratic", &data::lin, &data::lout);
+  register_form<rga::line<float>, sandwich_fused<rga::line<float>>>("line", "sandwich_fused", &data::lin, &data::lout);
+  register_form<rga::plane<float>, sandwich_quadratic<rga::plane<float>>>("plane", "sandwich_quadratic", &data::gin, &data::gout);
+  register_form<rga::plane<float>, sandwich_fused<rga::plane<float>>>("plane", "sandwich_fused", &data::gin, &data::gout);
   const std::string t = "/float/" + std::to_string(n_items);
+  // a motor's sandwich of motors: what rga::sandwich runs, and its two forms
+  register_motor_sandwich<sandwich_chosen>("rga_sandwich");
+  register_motor_sandwich<sandwich_quadratic<rga::motor<float>>>("sandwich_quadratic");
+  register_motor_sandwich<sandwich_fused<rga::motor<float>>>("sandwich_fused");
   using HP = hand::point<float>;
   // the floor of every per-item row: the items copied (the loop's loads and stores alone)
   reg("lanes_point/copy" + t, [](benchmark::State& st) {

@@ -51,6 +51,8 @@ struct quad_column {
   std::uint32_t a0 = 0, a1 = 0, b0 = 0, b1 = 0;  // a1 = a0: one source
   int ai[max_kernel_lanes] = {}, bi[max_kernel_lanes] = {};
   bool flip[max_kernel_lanes] = {}, keep[max_kernel_lanes] = {};
+  bool a_live[max_kernel_lanes] = {}, b_live[max_kernel_lanes] = {};  // the lanes each shuffle must get right
+                                                                        // (of the column it was made for)
 };
 
 template <std::size_t Cols>
@@ -77,26 +79,132 @@ inline constexpr std::size_t vector_registers = 16;
 
 inline constexpr int identity_lanes[max_kernel_lanes] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
 
+// A two-source shuffle of 4 floats in SSE2's own terms (shufps takes lanes 0-1 from its first
+// source, 2-3 from its second), so that the cost rule counts what runs and the emitter writes it
+// (GCC lowers a general two-source shuffle for SSE2 to three or four instructions, some through a
+// general register). Shaped: the live lanes 0-1 read one source and 2-3 one source, one shufps.
+// Else two: (1) t = the needed members, at most two of each source (or, with three of one source,
+// the single other member and one of the three in the half where it lies), (2) the result from t
+// (and the source of three). idx: lanes 0-3, values 0-7 (4-7: the second source).
+struct sse_two_step {
+  bool one = false;  // one shufps: first = (s0, s1, lanes)
+  int s0 = 0, s1 = 0, first[4] = {};      // step 1: shufps(src s0, src s1, first) (values 0-3 each)
+  bool second_t_first = true;             // step 2: shufps(t, src, ..) or shufps(src, t, ..)
+  int src = 0, second[4] = {};            // values 0-3: lanes of the step's first operand / second
+};
+[[nodiscard]] constexpr sse_two_step split_two_source(const int* idx, const bool* live) {
+  sse_two_step r{};
+  const auto source = [&](int l) { return idx[l] >= 4 ? 1 : 0; };
+  const auto member = [&](int l) { return idx[l] % 4; };
+  int lo = -1, hi = -1;
+  bool shaped = true;
+  for (int l = 0; l < 4; ++l) {
+    if (!live[l]) continue;
+    int& half = l < 2 ? lo : hi;
+    if (half < 0) half = source(l);
+    shaped = shaped && half == source(l);
+  }
+  if (shaped) {
+    r.one = true;
+    r.s0 = lo < 0 ? 0 : lo, r.s1 = hi < 0 ? 0 : hi;
+    for (int l = 0; l < 4; ++l) r.first[l] = live[l] ? member(l) : l;
+    return r;
+  }
+  // distinct members per source
+  int m[2][4] = {}, n[2] = {};
+  for (int l = 0; l < 4; ++l) {
+    if (!live[l]) continue;
+    const int s = source(l);
+    bool seen = false;
+    for (int k = 0; k < n[s]; ++k) seen = seen || m[s][k] == member(l);
+    if (!seen) m[s][n[s]++] = member(l);
+  }
+  if (n[0] <= 2 && n[1] <= 2) {
+    // t = [x_a x_b y_c y_d], then a one-source shuffle of t
+    r.s0 = 0, r.s1 = 1;
+    for (int k = 0; k < 2; ++k) r.first[k] = m[0][k < n[0] ? k : 0], r.first[2 + k] = m[1][k < n[1] ? k : 0];
+    r.src = -1;  // step 2 reads t alone
+    for (int l = 0; l < 4; ++l) {
+      if (!live[l]) {
+        r.second[l] = 0;
+        continue;
+      }
+      const int s = source(l);
+      int k = 0;
+      while (m[s][k] != member(l)) ++k;
+      r.second[l] = 2 * s + k;
+    }
+    return r;
+  }
+  // three members of source P, one of Q at lane L: its half holds L and another lane O (live and
+  // of P, else the half would be shaped); t = [p_O p_O q q] (L high) or [q q p_O p_O] (L low)
+  const int P = n[0] == 3 ? 0 : 1, Q = 1 - P;
+  int L = 0;
+  for (int l = 0; l < 4; ++l)
+    if (live[l] && source(l) == Q) L = l;
+  const int O = L ^ 1;
+  const int pO = live[O] ? member(O) : 0, q = member(L);
+  r.src = P;
+  if (L >= 2) {
+    r.s0 = P, r.s1 = Q;
+    r.first[0] = r.first[1] = pO, r.first[2] = r.first[3] = q;
+    r.second_t_first = false;  // shufps(P, t): lanes 0-1 from P, 2-3 from t
+    r.second[0] = live[0] ? member(0) : 0, r.second[1] = live[1] ? member(1) : 1;
+    r.second[L] = 2, r.second[O] = 0;
+  } else {
+    r.s0 = Q, r.s1 = P;
+    r.first[0] = r.first[1] = q, r.first[2] = r.first[3] = pO;
+    r.second_t_first = true;  // shufps(t, P): lanes 0-1 from t, 2-3 from P
+    r.second[L] = 0, r.second[O] = 2;
+    r.second[2] = live[2] ? member(2) : 2, r.second[3] = live[3] ? member(3) : 3;
+  }
+  return r;
+}
+
+// Whether the target's two-source shuffles of W lanes are split as above (SSE2 without AVX,
+// 16-byte registers of floats: W = 4).
+#if (defined(__x86_64__) || defined(__i386__)) && !defined(__AVX__)
+inline constexpr bool sse_shuffles = true;
+#else
+inline constexpr bool sse_shuffles = false;
+#endif
+
+// The cost of a two-source shuffle of b's registers (idx on the live lanes).
+[[nodiscard]] constexpr std::size_t two_source_cost(const int* idx, const bool* live, std::size_t W) {
+  if (sse_shuffles && W == 4) return split_two_source(idx, live).one ? 1 : 2;
+  return shuffle_cost(false, false, false, idx, live, W);
+}
+
 // The shuffle of one operand of column k for its live lanes (idx: set in the live lanes; the others
 // are chosen here): one that an earlier operand made of the same registers (set: which register
 // set they are, a's or b's; a symmetric stage has one) agreeing on the live lanes, else the
 // register as it is or a broadcast where the live lanes allow, else the identity in the other
 // lanes. Returns whether it is a new shuffle (its cost counts).
 template <std::size_t Cols>
-constexpr bool choose_shuffle(const quad_plan<Cols>& p, std::size_t k, bool b, bool symmetric, std::uint32_t r0,
+constexpr bool choose_shuffle(quad_plan<Cols>& p, std::size_t k, bool b, bool symmetric, std::uint32_t r0,
                               std::uint32_t r1, int* idx, const bool* live, std::size_t W) {
+  (void)r1;
   const int set = symmetric ? 0 : b ? 1 : 0;
+  const int w = static_cast<int>(W);
+  quad_column& c = p.cols[k];
   for (std::size_t j = 0; j <= k; ++j)
     for (int side = 0; side < 2; ++side) {
       if (j == k && (!b || side == 1)) continue;  // in column k itself only b may reuse a's
       const quad_column& d = p.cols[j];
       const bool db = side == 1;
-      if ((symmetric ? 0 : db ? 1 : 0) != set || (db ? d.b0 : d.a0) != r0 || (db ? d.b1 : d.a1) != r1) continue;
+      if ((symmetric ? 0 : db ? 1 : 0) != set) continue;
+      // the same member of the same register in every live lane, whatever registers it reads
+      const std::uint32_t e0 = db ? d.b0 : d.a0, e1 = db ? d.b1 : d.a1;
       const int* o = db ? d.bi : d.ai;
+      const bool* made_for = db ? d.b_live : d.a_live;  // a two-source shuffle is right only there
       bool fits = true;
-      for (std::size_t l = 0; l < W && fits; ++l) fits = !live[l] || o[l] == idx[l];
+      for (std::size_t l = 0; l < W && fits; ++l)
+        fits = !live[l] || ((o[l] < w ? e0 : e1) == (idx[l] < w ? r0 : r1) && o[l] % w == idx[l] % w &&
+                            (e0 == e1 || made_for[l]));
       if (fits) {
         for (std::size_t l = 0; l < W; ++l) idx[l] = o[l];
+        (b ? c.b0 : c.a0) = e0, (b ? c.b1 : c.a1) = e1;
+        for (std::size_t l = 0; l < W; ++l) (b ? c.b_live : c.a_live)[l] = (db ? d.b_live : d.a_live)[l];
         return false;
       }
     }
@@ -126,7 +234,23 @@ template <std::size_t Cols>
   p.a_regs = (na + W - 1) / W;
   p.b_regs = (nb + W - 1) / W;
   p.others = p.a_regs + (symmetric ? 0 : p.b_regs) + p.out_regs;
+  // The registers with the most terms first, so that the sparser ones (the plane's register of
+  // one cell) find their lanes in shuffles already made.
+  constexpr std::size_t max_regs = 64;
+  if (p.out_regs > max_regs) return p;
+  std::size_t order[max_regs] = {}, load[max_regs] = {};
   for (std::size_t g = 0; g < p.out_regs; ++g) {
+    order[g] = g;
+    for (std::size_t l = 0; l < W; ++l)
+      if (g * W + l < positions) load[g] += begin[g * W + l + 1] - begin[g * W + l];
+  }
+  for (std::size_t i = 1; i < p.out_regs; ++i)
+    for (std::size_t j = i; j > 0 && load[order[j]] > load[order[j - 1]]; --j) {
+      const std::size_t t = order[j];
+      order[j] = order[j - 1], order[j - 1] = t;
+    }
+  for (std::size_t gi = 0; gi < p.out_regs; ++gi) {
+    const std::size_t g = order[gi];
     std::size_t cols = 0, count[max_kernel_lanes] = {};
     for (std::size_t l = 0; l < W; ++l) {
       const std::size_t q = g * W + l;
@@ -195,6 +319,7 @@ template <std::size_t Cols>
       c.sub = !c.starts && neg && !pos;
       c.flip_any = neg && !c.sub;
       for (std::size_t l = 0; l < W; ++l) c.flip[l] = c.flip[l] && c.flip_any && live[l];
+      for (std::size_t l = 0; l < W; ++l) c.a_live[l] = c.b_live[l] = live[l];
       p.cols[p.columns] = c;
       quad_column& d = p.cols[p.columns];
       const bool new_a = choose_shuffle(p, p.columns, false, symmetric, d.a0, d.a1, d.ai, live, W);
@@ -203,7 +328,7 @@ template <std::size_t Cols>
       d.b_same = d.b0 == d.b1 && same_indices(d.bi, identity_lanes, W);
       bool none[max_kernel_lanes] = {};
       if (new_a) p.shuffles += shuffle_cost(false, false, true, d.ai, none, W);
-      if (new_b) p.shuffles += d.b0 == d.b1 ? 1 : shuffle_cost(false, false, false, d.bi, live, W);
+      if (new_b) p.shuffles += d.b0 == d.b1 ? 1 : two_source_cost(d.bi, d.b_live, W);
       p.others += 1 + (c.starts ? 0 : 1) + (c.flip_any ? 1 : 0) + (c.clear ? 2 : 0);
       ++p.columns;
     }
@@ -223,6 +348,31 @@ struct quad_kernel {
                                out_regs = Plan.out_regs;
 };
 
+// A two-source shuffle of 4 floats (x: source 0, y: source 1) as split_two_source wrote it. GCC
+// would fold the two steps back into one shuffle and lower that its own way: an empty asm keeps t.
+template <class V, sse_two_step S>
+RGA_ALWAYS_INLINE V sse_shuffle(const V& x, const V& y) {
+  const V& a = S.s0 == 0 ? x : y;
+  const V& b = S.s1 == 0 ? x : y;
+  V t = __builtin_shufflevector(a, b, S.first[0], S.first[1], S.first[2] + 4, S.first[3] + 4);
+  if constexpr (S.one) {
+    return t;
+  } else {
+#if defined(__GNUC__) && !defined(__clang__)
+    asm("" : "+x"(t));
+#endif
+    if constexpr (S.src < 0) {
+      return __builtin_shufflevector(t, t, S.second[0], S.second[1], S.second[2], S.second[3]);
+    } else {
+      const V& p = S.src == 0 ? x : y;
+      if constexpr (S.second_t_first)
+        return __builtin_shufflevector(t, p, S.second[0], S.second[1], S.second[2] + 4, S.second[3] + 4);
+      else
+        return __builtin_shufflevector(p, t, S.second[0], S.second[1], S.second[2] + 4, S.second[3] + 4);
+    }
+  }
+}
+
 template <class K, bool B, std::size_t C, std::size_t... I>
 RGA_ALWAYS_INLINE typename K::V quad_shuffle(const typename K::V* r, std::index_sequence<I...>) {
   constexpr quad_column c = K::plan.cols[C];
@@ -235,6 +385,8 @@ RGA_ALWAYS_INLINE typename K::V quad_shuffle(const typename K::V* r, std::index_
     typename K::V x = __builtin_shufflevector(r[r0], y, ((B ? c.bi : c.ai)[I] + (I % 2 == 1 ? static_cast<int>(K::W) : 0))...);
     keep_shuffle(x);
     return x;
+  } else if constexpr (r0 != r1 && sse_shuffles && K::W == 4) {
+    return sse_shuffle<typename K::V, split_two_source(B ? c.bi : c.ai, B ? c.b_live : c.a_live)>(r[r0], r[r1]);
   } else {
     typename K::V x = B ? __builtin_shufflevector(r[c.b0], r[c.b1], c.bi[I]...)
                         : __builtin_shufflevector(r[c.a0], r[c.a1], c.ai[I]...);
