@@ -71,15 +71,17 @@ rga::motor<float> random_motor(rng& r) {
   }
 }
 
-// The motor as the large function's first operand where the items are motors too (large reads
-// q[i] when Q is the item type).
-struct boxed_motor {
-  rga::motor<float> q;
+// The operator of a sandwich as the large function's first operand (large reads q[i] when Q is
+// the item type).
+template <class X>
+struct boxed {
+  X q;
 };
 
 struct data {
   rga::motor<float> q;
-  boxed_motor qbox;
+  boxed<rga::motor<float>> qbox;
+  boxed<rga::flector<float>> fbox;  // a flector of the motor's numbers (the sandwich is exact for any)
   hand::motor<float> hq;
   buffer pin{4 * n_items, 0}, pout{4 * n_items, 0}, lin{6 * n_items, 0}, lout{6 * n_items, 0}, gin{4 * n_items, 0},
       gout{4 * n_items, 0}, ma{8 * n_items, 0}, mb{8 * n_items, 0}, mc{8 * n_items, 0};
@@ -89,6 +91,7 @@ struct data {
     q = random_motor(r);
     hq = {q.vx, q.vy, q.vz, q.vw, q.mx, q.my, q.mz, q.mw};
     qbox.q = q;
+    fbox.q = rga::flector<float>(q.vx, q.vy, q.vz, q.vw, q.mx, q.my, q.mz, q.mw);
     for (std::size_t k = 0; k < 12; ++k) cols.push_back(new buffer(n_items, k < 6 ? 0 : 16));
     for (std::size_t i = 0; i < n_items; ++i) {
       const rga::point<float> p = random_point(r);
@@ -283,41 +286,47 @@ struct line_two_stage {
 
 // rga::sandwich's two forms for a float motor, timed directly whatever sandwich itself runs: the
 // quadratic lane form (expr/quadratic_lanes.hpp) and the scalar fused kernel (sandwich_operator).
-template <class U>
+template <class U, class X = rga::motor<float>>
 struct sandwich_quadratic {
-  RGA_ALWAYS_INLINE U operator()(const rga::motor<float>& q, const U& x) const {
-    using M = rga::motor<float>;
-    using plan = rga::detail::sandwich_plan<rga::rigid3, rga::shape_of<M>, rga::shape_of<U>>;
-    return U(plan::template eval_quadratic_lanes<float, float, rga::detail::memory_positions<M>>(q, x));
+  RGA_ALWAYS_INLINE U operator()(const X& q, const U& x) const {
+    using plan = rga::detail::sandwich_plan<rga::rigid3, rga::shape_of<X>, rga::shape_of<U>>;
+    return U(plan::template eval_quadratic_lanes<float, float, rga::detail::memory_positions<X>>(q, x));
   }
 };
-template <class U>
+template <class U, class X = rga::motor<float>>
 struct sandwich_fused {
-  RGA_ALWAYS_INLINE U operator()(const rga::motor<float>& q, const U& x) const {
-    return U(rga::sandwich_operator<rga::rigid3, float, rga::shape_of<rga::motor<float>>, rga::shape_of<U>>(q)(x));
+  RGA_ALWAYS_INLINE U operator()(const X& q, const U& x) const {
+    return U(rga::sandwich_operator<rga::rigid3, float, rga::shape_of<X>, rga::shape_of<U>>(q)(x));
   }
 };
 
+template <class U, class X>
 struct sandwich_chosen {
-  rga::motor<float> operator()(const rga::motor<float>& q, const rga::motor<float>& x) const {
-    return rga::motor<float>(rga::sandwich(q, x));
-  }
+  RGA_ALWAYS_INLINE U operator()(const X& q, const U& x) const { return U(rga::sandwich(q, x)); }
 };
-template <class F>
-void register_motor_sandwich(const char* variant) {
-  using M = rga::motor<float>;
-  const std::string g = std::string("lanes_motor_sandwich/") + variant, t = "/float/" + std::to_string(n_items);
+// X ⟇ u ⟇ X̰ of 8-float items (motors, or flectors of motors' numbers) by F, small and large.
+template <class X, class U, class F>
+void register_sandwich_of_8(const char* group, const char* variant, boxed<X> data::*box) {
+  static_assert(sizeof(U) == 8 * sizeof(float));
+  static boxed<X> data::*s_box = box;
+  const std::string g = std::string(group) + "/" + variant, t = "/float/" + std::to_string(n_items);
   reg(g + t, [](benchmark::State& st) {
     auto& d = the_data();
-    const M q = d.q;
-    timed(st, [&] { each(items<M>(d.ma), items<M>(d.mc), n_items, [q](const M& x) { return F{}(q, x); }); });
+    const X q = (d.*s_box).q;
+    timed(st, [&] { each(items<U>(d.ma), items<U>(d.mc), n_items, [q](const U& x) { return F{}(q, x); }); });
   });
   reg(g + "_large" + t, [](benchmark::State& st) {
     auto& d = the_data();
     timed(st, [&] {
-      sink = large(&d.qbox, items<M>(d.ma), items<M>(d.mc), n_items, [](const boxed_motor& b, const M& x) { return F{}(b.q, x); });
+      sink = large(&(d.*s_box), items<U>(d.ma), items<U>(d.mc), n_items, [](const boxed<X>& b, const U& x) { return F{}(b.q, x); });
     });
   });
+}
+template <class X, class U>
+void register_sandwich_forms(const char* group, boxed<X> data::*box) {
+  register_sandwich_of_8<X, U, sandwich_chosen<U, X>>(group, "rga_sandwich", box);
+  register_sandwich_of_8<X, U, sandwich_quadratic<U, X>>(group, "sandwich_quadratic", box);
+  register_sandwich_of_8<X, U, sandwich_fused<U, X>>(group, "sandwich_fused", box);
 }
 
 // The two-stage forms with each way of taking the operand in the per-item stage
@@ -374,10 +383,10 @@ const bool registered = [] {
   register_form<rga::plane<float>, sandwich_quadratic<rga::plane<float>>>("plane", "sandwich_quadratic", &data::gin, &data::gout);
   register_form<rga::plane<float>, sandwich_fused<rga::plane<float>>>("plane", "sandwich_fused", &data::gin, &data::gout);
   const std::string t = "/float/" + std::to_string(n_items);
-  // a motor's sandwich of motors: what rga::sandwich runs, and its two forms
-  register_motor_sandwich<sandwich_chosen>("rga_sandwich");
-  register_motor_sandwich<sandwich_quadratic<rga::motor<float>>>("sandwich_quadratic");
-  register_motor_sandwich<sandwich_fused<rga::motor<float>>>("sandwich_fused");
+  // sandwiches of 8-float items: what rga::sandwich runs, and its two forms
+  register_sandwich_forms<rga::motor<float>, rga::motor<float>>("lanes_motor_sandwich", &data::qbox);
+  register_sandwich_forms<rga::motor<float>, rga::flector<float>>("lanes_motor_flector_sandwich", &data::qbox);
+  register_sandwich_forms<rga::flector<float>, rga::motor<float>>("lanes_flector_motor_sandwich", &data::fbox);
   using HP = hand::point<float>;
   // the floor of every per-item row: the items copied (the loop's loads and stores alone)
   reg("lanes_point/copy" + t, [](benchmark::State& st) {

@@ -51,8 +51,7 @@ struct quad_column {
   std::uint32_t a0 = 0, a1 = 0, b0 = 0, b1 = 0;  // a1 = a0: one source
   int ai[max_kernel_lanes] = {}, bi[max_kernel_lanes] = {};
   bool flip[max_kernel_lanes] = {}, keep[max_kernel_lanes] = {};
-  bool a_live[max_kernel_lanes] = {}, b_live[max_kernel_lanes] = {};  // the lanes each shuffle must get right
-                                                                        // (of the column it was made for)
+  std::uint32_t a_live = 0, b_live = 0;  // bit l: lane l of the shuffle must be right (in the column it was made for)
 };
 
 template <std::size_t Cols>
@@ -92,8 +91,9 @@ struct sse_two_step {
   bool second_t_first = true;             // step 2: shufps(t, src, ..) or shufps(src, t, ..)
   int src = 0, second[4] = {};            // values 0-3: lanes of the step's first operand / second
 };
-[[nodiscard]] constexpr sse_two_step split_two_source(const int* idx, const bool* live) {
+[[nodiscard]] constexpr sse_two_step split_two_source(const int* idx, std::uint32_t live_bits) {
   sse_two_step r{};
+  const bool live[4] = {(live_bits & 1u) != 0, (live_bits & 2u) != 0, (live_bits & 4u) != 0, (live_bits & 8u) != 0};
   const auto source = [&](int l) { return idx[l] >= 4 ? 1 : 0; };
   const auto member = [&](int l) { return idx[l] % 4; };
   int lo = -1, hi = -1;
@@ -170,8 +170,10 @@ inline constexpr bool sse_shuffles = false;
 #endif
 
 // The cost of a two-source shuffle of b's registers (idx on the live lanes).
-[[nodiscard]] constexpr std::size_t two_source_cost(const int* idx, const bool* live, std::size_t W) {
-  if (sse_shuffles && W == 4) return split_two_source(idx, live).one ? 1 : 2;
+[[nodiscard]] constexpr std::size_t two_source_cost(const int* idx, std::uint32_t live_bits, std::size_t W) {
+  if (sse_shuffles && W == 4) return split_two_source(idx, live_bits).one ? 1 : 2;
+  bool live[max_kernel_lanes] = {};
+  for (std::size_t l = 0; l < W; ++l) live[l] = (live_bits >> l & 1u) != 0;
   return shuffle_cost(false, false, false, idx, live, W);
 }
 
@@ -196,15 +198,15 @@ constexpr bool choose_shuffle(quad_plan<Cols>& p, std::size_t k, bool b, bool sy
       // the same member of the same register in every live lane, whatever registers it reads
       const std::uint32_t e0 = db ? d.b0 : d.a0, e1 = db ? d.b1 : d.a1;
       const int* o = db ? d.bi : d.ai;
-      const bool* made_for = db ? d.b_live : d.a_live;  // a two-source shuffle is right only there
+      const std::uint32_t made_for = db ? d.b_live : d.a_live;  // a two-source shuffle is right only there
       bool fits = true;
       for (std::size_t l = 0; l < W && fits; ++l)
         fits = !live[l] || ((o[l] < w ? e0 : e1) == (idx[l] < w ? r0 : r1) && o[l] % w == idx[l] % w &&
-                            (e0 == e1 || made_for[l]));
+                            (e0 == e1 || (made_for >> l & 1u) != 0));
       if (fits) {
         for (std::size_t l = 0; l < W; ++l) idx[l] = o[l];
         (b ? c.b0 : c.a0) = e0, (b ? c.b1 : c.a1) = e1;
-        for (std::size_t l = 0; l < W; ++l) (b ? c.b_live : c.a_live)[l] = (db ? d.b_live : d.a_live)[l];
+        (b ? c.b_live : c.a_live) = made_for;
         return false;
       }
     }
@@ -319,7 +321,8 @@ template <std::size_t Cols>
       c.sub = !c.starts && neg && !pos;
       c.flip_any = neg && !c.sub;
       for (std::size_t l = 0; l < W; ++l) c.flip[l] = c.flip[l] && c.flip_any && live[l];
-      for (std::size_t l = 0; l < W; ++l) c.a_live[l] = c.b_live[l] = live[l];
+      for (std::size_t l = 0; l < W; ++l) c.a_live |= live[l] ? 1u << l : 0u;
+      c.b_live = c.a_live;
       p.cols[p.columns] = c;
       quad_column& d = p.cols[p.columns];
       const bool new_a = choose_shuffle(p, p.columns, false, symmetric, d.a0, d.a1, d.ai, live, W);
