@@ -301,6 +301,9 @@ TEST_CASE("rga::sandwich on lanes equals the scalar fused kernel", "[lanes][sand
   // (its cells' terms differ in magnitude), so it keeps the form of fewer operations
   STATIC_REQUIRE(detail::sandwich_runs_lanes<motor<float>, point<float>>());
   STATIC_REQUIRE(detail::sandwich_runs_lanes<flector<float>, point<float>>());
+  // the plane on every target (with SSE2 since its two-source shuffles are counted as the one or
+  // two shufps they are: 83 weighted operations against the fused kernel's 95)
+  STATIC_REQUIRE(detail::sandwich_runs_lanes<motor<float>, plane<float>>());
   STATIC_REQUIRE((detail::lanes::lane_bytes != 16 || !detail::sandwich_runs_lanes<motor<float>, line<float>>()));
   STATIC_REQUIRE((detail::lanes::lane_bytes == 16 || detail::sandwich_runs_lanes<motor<float>, line<float>>()));
   STATIC_REQUIRE(detail::sandwich_form_of<flector<float>, plane<float>>() == detail::sandwich_form::by_count);
@@ -311,6 +314,74 @@ TEST_CASE("rga::sandwich on lanes equals the scalar fused kernel", "[lanes][sand
   STATIC_REQUIRE(detail::sandwich_form_of<motor<rga_test::counted>, point<rga_test::counted>>() ==
                  detail::sandwich_form::by_count);
   STATIC_REQUIRE(!detail::sandwich_runs_lanes<motor<long double>, point<long double>>());
+}
+
+// The SSE2 form of a two-source shuffle of 4 floats (expr/quadratic_lanes.hpp's split_two_source):
+// for every pattern and every set of live lanes, the one or two shufps it describes give the
+// pattern's members in the live lanes. Checked twice: with the shufps rule written out here
+// (lanes 0-1 from the first operand, 2-3 from the second) on member numbers, and, for the patterns
+// the sandwiches use, with the emitted vectors.
+TEST_CASE("two-source shuffles of 4 floats as one or two shufps", "[lanes][sandwich]") {
+  using detail::lanes::split_two_source;
+  std::size_t checked = 0, one = 0;
+  for (int code = 0; code < 4096; ++code)
+    for (unsigned live = 1; live < 16; ++live) {
+      int idx[4];
+      bool from[2] = {};
+      for (int l = 0; l < 4; ++l) {
+        idx[l] = (code >> (3 * l)) & 7;
+        if (live >> l & 1u) from[idx[l] / 4] = true;
+      }
+      if (!from[0] || !from[1]) continue;
+      const auto st = split_two_source(idx, live);
+      // shufps(a, b, i) = [a_i0 a_i1 b_i2 b_i3] on member numbers (source · 4 + member)
+      const auto shufps = [](const int* a, const int* b, const int* i, int* out) {
+        out[0] = a[i[0]], out[1] = a[i[1]], out[2] = b[i[2]], out[3] = b[i[3]];
+      };
+      const int x[4] = {0, 1, 2, 3}, y[4] = {4, 5, 6, 7};
+      int t[4], r[4];
+      shufps(st.s0 == 0 ? x : y, st.s1 == 0 ? x : y, st.first, t);
+      if (st.one) {
+        for (int l = 0; l < 4; ++l) r[l] = t[l];
+      } else {
+        const int* p = st.src == 1 ? y : x;
+        if (st.src < 0)
+          shufps(t, t, st.second, r);
+        else if (st.second_t_first)
+          shufps(t, p, st.second, r);
+        else
+          shufps(p, t, st.second, r);
+      }
+      bool shaped = true;  // lanes 0-1 from one source, 2-3 from one
+      for (int h = 0; h < 2; ++h) {
+        int src = -1;
+        for (int l = 2 * h; l < 2 * h + 2; ++l)
+          if (live >> l & 1u) shaped = shaped && (src < 0 || src == idx[l] / 4), src = idx[l] / 4;
+      }
+      CHECK(st.one == shaped);
+      for (int l = 0; l < 4; ++l)
+        if (live >> l & 1u) {
+          INFO("pattern " << idx[0] << idx[1] << idx[2] << idx[3] << ", live " << live << ", lane " << l);
+          CHECK(r[l] == idx[l]);
+        }
+      ++checked, one += st.one ? 1 : 0;
+    }
+  CHECK(checked == 28160);  // the (pattern, live lanes) pairs whose live lanes read both sources
+  CHECK(one > 0);
+#if RGA_HAVE_LANES
+  // the emitted form (sse_shuffle) on vectors, for the patterns of the plane's cells
+  using V = detail::lanes::vector_of<float, 4>::type;
+  const V a = {1, 2, 3, 4}, b = {5, 6, 7, 8};
+  constexpr int p1[4] = {0, 1, 2, 7}, p2[4] = {3, 1, 2, 4}, p3[4] = {6, 1, 4, 2};
+  const V r1 = detail::lanes::sse_shuffle<V, split_two_source(p1, 15u)>(a, b);
+  const V r2 = detail::lanes::sse_shuffle<V, split_two_source(p2, 15u)>(a, b);
+  const V r3 = detail::lanes::sse_shuffle<V, split_two_source(p3, 13u)>(a, b);
+  for (int l = 0; l < 4; ++l) {
+    CHECK(r1[l] == float(p1[l] + 1));
+    CHECK(r2[l] == float(p2[l] + 1));
+    if (l != 1) CHECK(r3[l] == float(p3[l] + 1));
+  }
+#endif
 }
 
 TEST_CASE("rga::sandwich in float on lanes agrees with the sandwich in double", "[lanes][sandwich]") {

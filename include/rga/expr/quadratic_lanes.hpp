@@ -18,7 +18,10 @@
 //
 // Cost (the per-item rule, core/lanes.hpp): shuffles, each counted once however many columns make
 // it (the compiler computes it once), and the other vector operations: loads, multiplies, adds,
-// xors, ands, the scaling, the stores.
+// xors, ands, the scaling, the stores. With SSE2 a two-source shuffle is the one or two shufps
+// the emitter writes (split_two_source). The fullest registers are planned first and a shuffle
+// serves every later operand that reads the same members in its live lanes, so that sparse
+// registers (the plane's w row) cost multiplies but few new shuffles.
 #pragma once
 
 #include <array>
