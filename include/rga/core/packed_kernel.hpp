@@ -49,10 +49,16 @@ namespace detail::lanes {
 
 // A multiply of a packed plan: lane l is (a[ra][ai[l]] · coef[l] if coef_vec) · b[rb][bi[l]] into
 // partial sum `part`; coef[l] = 0: no term in lane l (masked to +0 where the lane's slot is live).
+// b_bcast: b's operand is its lane bi[0] broadcast from memory (way 4 below), not a shuffle of its
+// register; a_flips: the lanes of a's shuffle whose sign is flipped (an xor on the shuffle, shared
+// by every multiply that reads the same signed shuffle).
 template <std::size_t W>
 struct packed_column {
-  std::uint32_t part = 0, ra = 0, rb = 0;
-  bool starts = false, sub = false, masked = false, coef_vec = false, a_same = false, b_same = false;
+  std::uint32_t part = 0, ra = 0, rb = 0, a_flips = 0;
+  bool starts = false, sub = false, masked = false, coef_vec = false, a_same = false, b_same = false, b_bcast = false;
+  // half: only the upper W/2 lanes have terms, and the low half of a's (signed) shuffle ai/a_flips
+  // holds what they need: multiplied in W/2 lanes into a half partial sum (see way 4)
+  bool half = false;
   int ai[W] = {}, bi[W] = {};
   long long coef[W] = {};
 };
@@ -61,15 +67,24 @@ struct packed_column {
 template <std::size_t W>
 struct packed_part {
   std::uint32_t reg = 0;
-  bool first_of_reg = false, flip_any = false;
+  bool first_of_reg = false, flip_any = false, half = false;  // half: W/2 lanes, into the upper half
   bool flip[W] = {};
 };
+
+// Whether the target broadcasts a scalar from memory without a shuffle (AVX's vbroadcastss is a
+// load; SSE2 needs a load and a shuffle): way 4 of plan_packed is tried only there.
+#if defined(__AVX__)
+inline constexpr bool packed_broadcast_loads = true;
+#else
+inline constexpr bool packed_broadcast_loads = false;
+#endif
 
 template <std::size_t Cols, std::size_t W>
 struct packed_plan {
   bool ok = true;
   std::size_t columns = 0, parts = 0, out_regs = 0, a_regs = 0, b_regs = 0;
   std::size_t lane_cost = 0, scalar_cost = 0, shuffles = 0, xors = 0;  // shuffles, xors: included in lane_cost
+  std::size_t broadcasts = 0;  // b's lanes broadcast from memory (way 4): loads, not in lane_cost
   packed_column<W> cols[Cols == 0 ? 1 : Cols] = {};
   packed_part<W> part[Cols == 0 ? 1 : Cols] = {};
 };
@@ -104,14 +119,16 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
   bool used[C] = {};
   bool live[C + W] = {};  // the positions with terms
   for (std::size_t k = 0; k < nt; ++k) live[t[k].slot] = true;
-  // A shuffle as 4 bits per lane; the shuffles made so far, tagged 2 reg + (0: a, 1: b).
+  // A shuffle as 4 bits per lane; the shuffles made so far, tagged 2 reg + (0: a, 1: b), with the
+  // lanes whose sign they flip (way 4's signed shuffles of a; 0: the shuffle itself).
   std::uint64_t identity = 0;
   for (std::size_t l = 0; l < W; ++l) identity |= std::uint64_t(l) << (4 * l);
-  std::uint64_t pool_code[2 * C];  // read below `pooled` only
-  std::uint32_t pool_tag[2 * C];
+  std::uint64_t pool_code[3 * C];  // read below `pooled` only
+  std::uint32_t pool_tag[3 * C], pool_flip[3 * C];
   std::size_t pooled = 0;
   // the partial sums' sign flips as lane bits (p.part[k]'s flips; above p.parts: a way's trial)
   std::uint32_t part_flips[2 * C];
+  bool part_half[2 * C];
   for (std::size_t g = 0; g < p.out_regs; ++g) {
     bool first_of_reg = true;
     const std::size_t reg_part0 = p.parts;  // register g's partial sums start here
@@ -159,21 +176,28 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
         }
       }
       // way 0: broadcasts of b, 1: broadcasts of a, 2: each lane's terms in list order (counted
-      // only where neither broadcast way reaches the fewest multiplies), 3: sorted by sign (above);
-      // passes 0-3 count a way's operations with the xors its sign flips add, pass 4 emits the cheapest
+      // only where neither broadcast way reaches the fewest multiplies), 3: sorted by sign (above),
+      // 4 (where the target broadcasts from memory without a shuffle): b's lanes broadcast from
+      // memory (loads, not counted), each against a's shuffle with its multiply's signs flipped in
+      // it, so that a signed shuffle is made once and shared by every group that reads it (the
+      // motor product: 6 signed shuffles of a's two registers serve its three quaternion-like
+      // products, the v·v, v·m and m·v groups); passes 0-4 count a way's operations with the xors
+      // its sign flips add, pass 5 emits the cheapest
       int best = -1;
       std::size_t best_cost = 0, best_multiplies = 0;
-      for (int pass = 0; pass < 5; ++pass) {
-        const int way = pass < 4 ? pass : best;
-        if (pass < 4 && (way == 0   ? clash_b
+      const std::size_t group_part0 = p.parts;
+      for (int pass = 0; pass < 6; ++pass) {
+        const int way = pass < 5 ? pass : best;
+        if (pass < 5 && (way == 0   ? clash_b
                          : way == 1 ? clash_a
                          : way == 2 ? best >= 0 && best_multiplies == most
-                                    : clash_a && clash_b))
+                         : way == 3 ? clash_a && clash_b
+                                    : !packed_broadcast_loads || clash_b))
           continue;
         std::size_t multiplies = 0;
         const std::size_t base = pooled;
         std::size_t way_cost = 0, trial_parts = p.parts;
-        const int* const by = way == 0 ? by_b : way == 1 ? by_a : way == 2 ? by_rank : by_sign;
+        const int* const by = way == 0 || way == 4 ? by_b : way == 1 ? by_a : way == 2 ? by_rank : by_sign;
         for (std::size_t m = 0; m < W; ++m) {
           // the multiply's terms (lane bits: the lanes with a term, with a negative one); a lane
           // without a term reads the index the others share (a broadcast stays one), else its own
@@ -207,32 +231,71 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
               code_a |= std::uint64_t(ia[l]) << (4 * l);
               code_b |= std::uint64_t(ib[l]) << (4 * l);
             }
-          bool new_a = code_a != identity, new_b = code_b != identity;
+          // way 4: the signs on a's shuffle (an all-negative multiply subtracted instead), b broadcast
+          std::uint32_t a_flips = way == 4 && unit && negative != live_lanes ? negative : 0u;
+          // Way 4 in 8 or more lanes: a multiply with terms in the upper half only, whose a lanes
+          // are the low half of a signed shuffle made already (or of the register), runs in half
+          // the lanes on that low half (no shuffle: the narrower register's view) into a partial
+          // sum of half width, inserted into the upper half once: the motor product in one
+          // register [v m] computes m's a.v · b.m terms from the shuffles of [v m] that v's terms
+          // made (4 multiplies of 8 lanes and 4 of 4 lanes, 3 shuffles, 3 xors, 1 insert).
+          bool half = false;
+          if (W >= 8 && way == 4 && (live_lanes & ((1u << W / 2) - 1)) == 0) {
+            const std::uint64_t low = (std::uint64_t(1) << (2 * W)) - 1;  // the low half's codes
+            const std::uint64_t code_h = code_a >> (2 * W);
+            const std::uint32_t flips_h = a_flips >> W / 2;
+            if (code_h == (identity & low) && flips_h == 0) {
+              half = true, code_a = identity, a_flips = 0;
+            } else {
+              for (std::size_t q = 0; q < pooled && !half; ++q)
+                if (pool_tag[q] == 2 * ra && pool_flip[q] != ~0u && (pool_code[q] & low) == code_h &&
+                    (pool_flip[q] & ((1u << W / 2) - 1)) == flips_h)
+                  half = true, code_a = pool_code[q], a_flips = pool_flip[q];
+            }
+            if (half) {
+              masked = false;
+              for (std::size_t l = 0; l < W; ++l) ia[l] = static_cast<int>(code_a >> (4 * l) & 15u);
+            }
+          }
+          // (a broadcast from memory is pooled with flips ~0: shared, as the shuffles, but no shuffle)
+          const std::uint32_t b_kind = way == 4 ? ~0u : 0u;
+          bool new_a = code_a != identity, new_x = a_flips != 0, new_b = way == 4 || code_b != identity;
           for (std::size_t q = 0; q < pooled; ++q) {
-            if (pool_code[q] == code_a && pool_tag[q] == 2 * ra) new_a = false;
-            if (pool_code[q] == code_b && pool_tag[q] == 2 * rb + 1) new_b = false;
+            if (pool_code[q] == code_a && pool_tag[q] == 2 * ra) {
+              new_a = new_a && pool_flip[q] != 0;
+              new_x = new_x && pool_flip[q] != a_flips;
+            }
+            if (pool_code[q] == code_b && pool_tag[q] == 2 * rb + 1 && pool_flip[q] == b_kind) new_b = false;
           }
-          if (new_a) pool_code[pooled] = code_a, pool_tag[pooled++] = 2 * ra;
-          if (new_b) pool_code[pooled] = code_b, pool_tag[pooled++] = 2 * rb + 1;
-          const std::size_t ops = (new_a ? 1 : 0) + (new_b ? 1 : 0) + (masked ? 1 : 0) + (unit ? 0 : 1) + 1;
+          if (new_a) pool_code[pooled] = code_a, pool_tag[pooled] = 2 * ra, pool_flip[pooled++] = 0;
+          if (new_x) pool_code[pooled] = code_a, pool_tag[pooled] = 2 * ra, pool_flip[pooled++] = a_flips;
+          if (new_b) pool_code[pooled] = code_b, pool_tag[pooled] = 2 * rb + 1, pool_flip[pooled++] = b_kind;
+          const bool new_bcast = new_b && way == 4;  // a load: not counted
+          new_b = new_b && way != 4;
+          const std::size_t ops =
+              (new_a ? 1 : 0) + (new_x ? 1 : 0) + (new_b ? 1 : 0) + (masked ? 1 : 0) + (unit ? 0 : 1) + 1;
           way_cost += ops;
-          // the sign flips (none with a coefficient vector) and the partial sum of register g that
-          // takes them, one with the same or the opposite flips on the lanes with a term, else a new one
-          const std::uint32_t flips = unit ? negative : 0u;
+          // the sign flips (none with a coefficient vector, none left where way 4 flips a's
+          // shuffle) and the partial sum of register g that takes them, one with the same or the
+          // opposite flips on the lanes with a term, else a new one
+          const std::uint32_t flips = unit && a_flips == 0 ? negative : 0u;
           std::size_t part = trial_parts;
-          for (std::size_t k = reg_part0; k < trial_parts && part == trial_parts; ++k) {
+          // (way 4: a partial sum of the group's own, one chain of multiply-adds per group: the
+          // motor product's m register as one chain of 8 measured slower than two of 4)
+          for (std::size_t k = way == 4 ? group_part0 : reg_part0; k < trial_parts && part == trial_parts; ++k) {
             const std::uint32_t d = (flips ^ part_flips[k]) & live_lanes;
-            if (d == 0 || d == live_lanes) part = k;
+            if ((d == 0 || d == live_lanes) && part_half[k] == half) part = k;
           }
-          if (part == trial_parts) part_flips[trial_parts++] = flips;
-          if (pass < 4) {
-            way_cost += part + 1 == trial_parts && flips != 0 ? 1 : 0;
+          if (part == trial_parts) part_flips[trial_parts] = flips, part_half[trial_parts++] = half;
+          if (pass < 5) {
+            way_cost += part + 1 == trial_parts && (flips != 0 || half) ? 1 : 0;  // its xor, its insert
             continue;
           }
           // the multiply, and the partial sum that takes its sign flips (none with a coefficient vector)
           packed_column<W> c{};
           c.ra = ra, c.rb = rb, c.masked = masked, c.coef_vec = !unit;
           c.a_same = code_a == identity, c.b_same = code_b == identity;
+          c.b_bcast = way == 4, c.a_flips = a_flips, c.half = half;
           for (std::size_t l = 0; l < W; ++l) {
             c.ai[l] = ia[l], c.bi[l] = ib[l];
             c.coef[l] = term[l] >= 0 ? t[term[l]].coef : 0;
@@ -245,12 +308,16 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
             first_of_reg = false;
             for (std::size_t l = 0; l < W; ++l) x.flip[l] = (flips >> l & 1u) != 0;
             x.flip_any = flips != 0;
+            x.half = half;
             p.xors += x.flip_any ? 1 : 0;
-            cost += (x.flip_any ? 1 : 0) + (x.first_of_reg ? 0 : 1);
+            p.shuffles += half ? 1 : 0;  // the insert
+            cost += (x.flip_any ? 1 : 0) + (x.first_of_reg ? 0 : 1) + (half ? 1 : 0);
           }
           c.sub = ((flips ^ part_flips[part]) & live_lanes) != 0;
           c.part = static_cast<std::uint32_t>(part);
           p.shuffles += (new_a ? 1 : 0) + (new_b ? 1 : 0);
+          p.xors += new_x ? 1 : 0;
+          p.broadcasts += new_bcast ? 1 : 0;
           cost += ops + (c.starts ? 0 : 1);
           if (p.columns == Cols) {  // never with Cols = the number of terms
             p.ok = false;
@@ -258,7 +325,7 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
           }
           p.cols[p.columns++] = c;
         }
-        if (pass < 4) {
+        if (pass < 5) {
           pooled = base;
           if (best < 0 || way_cost < best_cost) best = way, best_cost = way_cost, best_multiplies = multiplies;
         }
@@ -283,21 +350,45 @@ template <class T, class L, std::size_t NT, std::size_t NOut, std::size_t NA, st
           class OPos, std::size_t ForceW = 0>
 struct packed_kernel {
   static constexpr std::size_t largest = NOut > NA ? (NOut > NB ? NOut : NB) : (NA > NB ? NA : NB);
-  static constexpr std::size_t W = ForceW != 0 ? ForceW : kernel_width<T>(largest < 4 ? largest : 4);
+  static constexpr std::size_t narrow = ForceW != 0 ? ForceW : kernel_width<T>(largest < 4 ? largest : 4);
   // Planned for at most 64 terms (every product of two named types; a dense product's 256 terms
   // would cost more compile time than its lanes could pay back).
-  static constexpr std::size_t max_packed_terms = 64;
+  static constexpr std::size_t max_packed_terms = 64, planned = NT <= max_packed_terms ? NT : 0;
   // A direct call, not a lambda: g++ pays a lambda initializer's evaluation about twice (0.04 G
   // instructions for the motor product's plan, docs/compile_time.md). nt = 0: not ok.
-  static constexpr packed_plan<NT, W> lp = plan_packed<NT, W, (NT <= max_packed_terms ? NT : 0)>(
-      L::terms, NT <= max_packed_terms ? NT : 0, NOut, NA, NB, OPos::pos.data(), APos::pos.data(), BPos::pos.data());
-  // The per-item rule (per_item_lanes_pay, core/lanes.hpp) for registers of W lanes; lane_cost
+  static constexpr packed_plan<NT, narrow> lp_narrow = plan_packed<NT, narrow, planned>(
+      L::terms, planned, NOut, NA, NB, OPos::pos.data(), APos::pos.data(), BPos::pos.data());
+  // Twice the lanes where the target has them and broadcasts from memory (float with AVX): one
+  // register for a motor, whose way-4 plan needs half the multiplies (its half-width ones).
+  static constexpr std::size_t wide_w = ForceW == 0 && packed_broadcast_loads && sizeof(T) == 4 && largest > narrow &&
+                                                2 * narrow * sizeof(T) <= lane_bytes
+                                            ? 2 * narrow
+                                            : 0;
+  static constexpr packed_plan<wide_w == 0 ? 1 : NT, wide_w == 0 ? 1 : wide_w> lp_wide =
+      plan_packed<wide_w == 0 ? 1 : NT, wide_w == 0 ? 1 : wide_w, wide_w == 0 ? 0 : planned>(
+          L::terms, wide_w == 0 ? 0 : planned, NOut, NA, NB, OPos::pos.data(), APos::pos.data(), BPos::pos.data());
+  // The per-item rule (per_item_lanes_pay, core/lanes.hpp) for registers of w lanes; lane_cost
   // counts the shuffles once.
-  static constexpr bool chosen_per_item =
-      lane_kernel_scalar<T> && lp.ok &&
-      per_item_lanes_pay(lp.shuffles, lp.lane_cost - lp.shuffles, lp.scalar_cost, W * sizeof(T));
+  template <class P>
+  static constexpr bool pays(const P& p, std::size_t w) {
+    return lane_kernel_scalar<T> && p.ok && per_item_lanes_pay(p.shuffles, p.lane_cost - p.shuffles, p.scalar_cost, w * sizeof(T));
+  }
+  // the wide plan where it pays and weighs less (shuffles twice, as the rule)
+  static constexpr bool wide = wide_w != 0 && pays(lp_wide, wide_w) &&
+                               (!pays(lp_narrow, narrow) || lp_wide.lane_cost + lp_wide.shuffles < lp_narrow.lane_cost + lp_narrow.shuffles);
+  static constexpr std::size_t W = wide ? wide_w : narrow;
+  template <bool Wide, class N, class X>
+  static constexpr const auto& pick(const N& n, const X& x) {
+    if constexpr (Wide)
+      return x;
+    else
+      return n;
+  }
+  static constexpr const packed_plan<NT, W>& lp = pick<wide>(lp_narrow, lp_wide);
+  static constexpr bool chosen_per_item = pays(lp, W);
   using V = typename vector_of<T, W>::type;
   using M = typename vector_of<T, W>::mask_type;
+  using VH = typename vector_of<T, (W >= 8 ? W / 2 : W)>::type;  // a half multiply's (way 4)
   static constexpr std::size_t out_regs = lp.out_regs, a_regs = lp.a_regs, b_regs = lp.b_regs;
   // position to slot (no_operand: none)
   template <class Pos, std::size_t N>
@@ -325,7 +416,7 @@ RGA_ALWAYS_INLINE void load_positioned(typename K::V* regs, const P& p, std::ind
 
 // Operand a's (B: b's) shuffle of multiply C.
 template <class K, std::size_t C, bool B, std::size_t... I>
-RGA_ALWAYS_INLINE typename K::V packed_operand(const typename K::V* r, const typename K::V& zero, std::index_sequence<I...>) {
+RGA_ALWAYS_INLINE typename K::V packed_shuffle(const typename K::V* r, const typename K::V& zero, std::index_sequence<I...>) {
   constexpr packed_column<K::W> c = K::lp.cols[C];
   constexpr std::uint32_t reg = B ? c.rb : c.ra;
   if constexpr (B ? c.b_same : c.a_same) {
@@ -346,41 +437,83 @@ RGA_ALWAYS_INLINE typename K::V packed_operand(const typename K::V* r, const typ
   }
 }
 
-// Multiply C into its partial sum.
-template <class K, std::size_t C, std::size_t... I>
-RGA_ALWAYS_INLINE void packed_column_emit(typename K::V* part, const typename K::V* a, const typename K::V* b,
-                                          const typename K::V& zero, std::index_sequence<I...> lanes) {
+// Multiply C into its partial sum: a's shuffle (its sign flips xored in: the compiler makes each
+// signed shuffle once), times b's shuffle or b's lane broadcast from memory (SlotAtB: b's
+// position to slot; bp: b's scalars).
+template <class K, const auto& SlotAtB, std::size_t C, class BP, std::size_t... I>
+RGA_ALWAYS_INLINE void packed_column_emit(typename K::V* part, typename K::VH* hpart, const typename K::V* a,
+                                          const typename K::V* b, const BP& bp, const typename K::V& zero,
+                                          std::index_sequence<I...> lanes) {
   using V = typename K::V;
   using M = typename K::M;
   using T = std::remove_cvref_t<decltype(zero[0])>;
+  using S = std::remove_cvref_t<decltype(M{}[0])>;
   constexpr packed_column<K::W> c = K::lp.cols[C];
-  V x = packed_operand<K, C, false>(a, zero, lanes);
-  if constexpr (c.coef_vec) x = x * V{T(c.coef[I])...};
-  V prod = x * packed_operand<K, C, true>(b, zero, lanes);
-  if constexpr (c.masked) prod = (V)((M)prod & M{(c.coef[I] == 0 ? 0 : -1)...});
-  if constexpr (c.starts)
-    part[c.part] = prod;
-  else if constexpr (c.sub)
-    part[c.part] = part[c.part] - prod;
-  else
-    part[c.part] = part[c.part] + prod;
+  V x = packed_shuffle<K, C, false>(a, zero, lanes);
+  if constexpr (c.a_flips != 0) {
+    constexpr S sign_bit = S(std::make_unsigned_t<S>(1) << (8 * sizeof(S) - 1));
+    x = (V)((M)x ^ M{((c.a_flips >> I & 1u) != 0 ? sign_bit : S(0))...});
+  }
+  T s = T(0);  // b's broadcast
+  if constexpr (c.b_bcast) {
+    constexpr std::uint32_t slot = SlotAtB[c.rb * K::W + static_cast<std::size_t>(c.bi[0])];
+    if constexpr (slot != no_operand) s = T(*operand_ptr(bp, slot));
+  }
+  if constexpr (c.half) {
+    // the upper lanes' terms on the low half of a's shuffle, in half the lanes
+    using VH = typename K::VH;
+    constexpr std::size_t H = K::W / 2;
+    VH xh = [&]<std::size_t... J>(std::index_sequence<J...>) { return __builtin_shufflevector(x, x, static_cast<int>(J)...); }(
+        std::make_index_sequence<H>{});
+    if constexpr (c.coef_vec)
+      xh = xh * [&]<std::size_t... J>(std::index_sequence<J...>) { return VH{T(c.coef[H + J])...}; }(std::make_index_sequence<H>{});
+    const VH prod = xh * [&]<std::size_t... J>(std::index_sequence<J...>) { return VH{((void)J, s)...}; }(std::make_index_sequence<H>{});
+    if constexpr (c.starts)
+      hpart[c.part] = prod;
+    else if constexpr (c.sub)
+      hpart[c.part] = hpart[c.part] - prod;
+    else
+      hpart[c.part] = hpart[c.part] + prod;
+  } else {
+    if constexpr (c.coef_vec) x = x * V{T(c.coef[I])...};
+    V y;
+    if constexpr (c.b_bcast)
+      y = V{((void)I, s)...};
+    else
+      y = packed_shuffle<K, C, true>(b, zero, lanes);
+    V prod = x * y;
+    if constexpr (c.masked) prod = (V)((M)prod & M{(c.coef[I] == 0 ? 0 : -1)...});
+    if constexpr (c.starts)
+      part[c.part] = prod;
+    else if constexpr (c.sub)
+      part[c.part] = part[c.part] - prod;
+    else
+      part[c.part] = part[c.part] + prod;
+  }
 }
-template <class K, std::size_t... C>
-RGA_ALWAYS_INLINE void packed_columns(typename K::V* part, const typename K::V* a, const typename K::V* b,
-                                      std::index_sequence<C...>) {
+template <class K, const auto& SlotAtB, class BP, std::size_t... C>
+RGA_ALWAYS_INLINE void packed_columns(typename K::V* part, typename K::VH* hpart, const typename K::V* a,
+                                      const typename K::V* b, const BP& bp, std::index_sequence<C...>) {
   const typename K::V zero{};
-  (packed_column_emit<K, C>(part, a, b, zero, std::make_index_sequence<K::W>{}), ...);
+  (packed_column_emit<K, SlotAtB, C>(part, hpart, a, b, bp, zero, std::make_index_sequence<K::W>{}), ...);
 }
 
 // Partial sum P into its result register: its sign flips (an xor), then the add.
 template <class K, std::size_t P, std::size_t... I>
-RGA_ALWAYS_INLINE void combine_part(typename K::V* acc, const typename K::V* part, std::index_sequence<I...>) {
+RGA_ALWAYS_INLINE void combine_part(typename K::V* acc, const typename K::V* part, const typename K::VH* hpart,
+                                    std::index_sequence<I...>) {
   using V = typename K::V;
   using M = typename K::M;
   using S = std::remove_cvref_t<decltype(M{}[0])>;
   constexpr packed_part<K::W> x = K::lp.part[P];
   constexpr S sign_bit = S(std::make_unsigned_t<S>(1) << (8 * sizeof(S) - 1));
-  V v = part[P];
+  V v;
+  if constexpr (x.half) {
+    const typename K::VH z{};  // +0 in the lower half
+    v = __builtin_shufflevector(z, hpart[P], static_cast<int>(I)...);
+  } else {
+    v = part[P];
+  }
   if constexpr (x.flip_any) v = (V)((M)v ^ M{(x.flip[I] ? sign_bit : S(0))...});
   if constexpr (x.first_of_reg)
     acc[x.reg] = v;
@@ -388,8 +521,9 @@ RGA_ALWAYS_INLINE void combine_part(typename K::V* acc, const typename K::V* par
     acc[x.reg] = acc[x.reg] + v;
 }
 template <class K, std::size_t... P>
-RGA_ALWAYS_INLINE void combine_parts(typename K::V* acc, const typename K::V* part, std::index_sequence<P...>) {
-  (combine_part<K, P>(acc, part, std::make_index_sequence<K::W>{}), ...);
+RGA_ALWAYS_INLINE void combine_parts(typename K::V* acc, const typename K::V* part, const typename K::VH* hpart,
+                                     std::index_sequence<P...>) {
+  (combine_part<K, P>(acc, part, hpart, std::make_index_sequence<K::W>{}), ...);
 }
 
 template <class V2, class V, std::size_t... I>
@@ -404,10 +538,11 @@ template <class K, class APos, class BPos, std::size_t NOut, std::size_t NA, std
 RGA_ALWAYS_INLINE void packed_emit(void* dst, const A& a, const B& b) {
   using V = typename K::V;
   V ra[K::a_regs], rb[K::b_regs], acc[K::out_regs], part[K::lp.parts];
+  typename K::VH hpart[K::lp.parts];
   load_positioned<K, K::template slot_at<APos, NA>>(ra, a, std::make_index_sequence<K::a_regs>{});
   load_positioned<K, K::template slot_at<BPos, NB>>(rb, b, std::make_index_sequence<K::b_regs>{});
-  packed_columns<K>(part, ra, rb, std::make_index_sequence<K::lp.columns>{});
-  combine_parts<K>(acc, part, std::make_index_sequence<K::lp.parts>{});
+  packed_columns<K, K::template slot_at<BPos, NB>>(part, hpart, ra, rb, b, std::make_index_sequence<K::lp.columns>{});
+  combine_parts<K>(acc, part, hpart, std::make_index_sequence<K::lp.parts>{});
   if constexpr (K::out_regs == 2 && 2 * sizeof(V) <= lane_bytes) {
     // two registers narrower than the target's: joined into one (one insert) and stored at once,
     // else the caller's copy of the result reads both stores as one wide load, which store
@@ -439,7 +574,9 @@ constexpr void packed_eval(T* out, const A& a, const B& b) {
     for (std::size_t l = 0; l < W; ++l) {
       T v = T(0);  // a masked lane (or a dead one, never stored)
       if (c.coef[l] != 0) {
-        T x = ra[c.ra * W + static_cast<std::size_t>(c.ai[l])];
+        const std::size_t la = c.half ? l - W / 2 : l;  // a half multiply reads the shuffle's low half
+        T x = ra[c.ra * W + static_cast<std::size_t>(c.ai[la])];
+        if ((c.a_flips >> la & 1u) != 0) x = -x;  // exact, as the xor
         if (c.coef_vec) x = T(x * T(c.coef[l]));
         v = T(x * rb[c.rb * W + static_cast<std::size_t>(c.bi[l])]);
       }
