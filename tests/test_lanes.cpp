@@ -380,16 +380,35 @@ void check_packed_motor_product_exact() {
   using K = detail::lanes::packed_kernel<float, Plan, Plan::term_count, Plan::size, 8, 8, P, P, P>;
   STATIC_REQUIRE(K::lp.ok);
   STATIC_REQUIRE(Plan::term_count == 48);
-  // in 16-byte lanes on every target (also with AVX-512: packed_kernel's width): picked, and the
-  // hand-SSE form's count, 12 multiplies and 14 shuffles; the signs sorted (plan_packed's way 3)
-  // into two partial sums per result register, one of them all +1 (its all −1 multiply
-  // subtracted): one xor each, 2 (the hand form has 3, the broadcasts alone had 6)
-  STATIC_REQUIRE(K::W == 4);
   STATIC_REQUIRE(K::chosen_per_item);
-  STATIC_REQUIRE(K::lp.columns == 12);
-  STATIC_REQUIRE(K::lp.shuffles == 14);
-  STATIC_REQUIRE(K::lp.xors == 2);
-  STATIC_REQUIRE(K::lp.parts == 4);
+  if constexpr (!detail::lanes::packed_broadcast_loads) {
+    // without AVX (SSE2): 16-byte lanes, the hand-SSE form's count, 12 multiplies and 14
+    // shuffles; the signs sorted (plan_packed's way 3) into two partial sums per result register,
+    // one of them all +1 (its all −1 multiply subtracted): one xor each, 2 (the hand form has 3,
+    // the broadcasts alone had 6)
+    STATIC_REQUIRE(K::W == 4);
+    STATIC_REQUIRE(K::lp.columns == 12);
+    STATIC_REQUIRE(K::lp.shuffles == 14);
+    STATIC_REQUIRE(K::lp.xors == 2);
+    STATIC_REQUIRE(K::lp.parts == 4);
+    STATIC_REQUIRE(K::lp.broadcasts == 0);
+  } else {
+    // with AVX (broadcasts from memory are loads): the motor in one 8-lane register [v m], b's
+    // eight members broadcast from memory (way 4), each against a signed shuffle of a: the three
+    // in-lane shuffles of [v m] with their signs (3 xors) serve v·v and m·v, and their low halves
+    // v·m in four half-width multiplies, whose partial sum is inserted into the upper half (the
+    // fourth shuffle): 8 multiplies, 2 partial sums. In 16-byte lanes the same way gives 12
+    // multiplies, 6 shuffles, 6 xors (packed_kernel takes the wider plan: it weighs less).
+    STATIC_REQUIRE(K::W == 8);
+    STATIC_REQUIRE(K::lp.columns == 8);
+    STATIC_REQUIRE(K::lp.shuffles == 4);
+    STATIC_REQUIRE(K::lp.xors == 3);
+    STATIC_REQUIRE(K::lp.parts == 2);
+    STATIC_REQUIRE(K::lp.broadcasts == 8);
+    STATIC_REQUIRE(K::lp_narrow.columns == 12);
+    STATIC_REQUIRE(K::lp_narrow.shuffles == 6);
+    STATIC_REQUIRE(K::lp_narrow.xors == 6);
+  }
   std::mt19937 g(3);
   std::uniform_int_distribution<int> d(-9, 9);
   for (int trial = 0; trial < 300; ++trial) {

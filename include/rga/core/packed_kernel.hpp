@@ -56,9 +56,10 @@ template <std::size_t W>
 struct packed_column {
   std::uint32_t part = 0, ra = 0, rb = 0, a_flips = 0;
   bool starts = false, sub = false, masked = false, coef_vec = false, a_same = false, b_same = false, b_bcast = false;
-  // half: only the upper W/2 lanes have terms, and the low half of a's (signed) shuffle ai/a_flips
-  // holds what they need: multiplied in W/2 lanes into a half partial sum (see way 4)
-  bool half = false;
+  // swap: the terms lie in one half of the lanes, and the other half of a's (signed) shuffle
+  // ai/a_flips holds what they need: computed there, in a partial sum whose halves are exchanged
+  // when it is added (way 4); lane l's term reads a's lane ai[l ^ W/2]
+  bool swap = false;
   int ai[W] = {}, bi[W] = {};
   long long coef[W] = {};
 };
@@ -67,7 +68,8 @@ struct packed_column {
 template <std::size_t W>
 struct packed_part {
   std::uint32_t reg = 0;
-  bool first_of_reg = false, flip_any = false, half = false;  // half: W/2 lanes, into the upper half
+  bool first_of_reg = false, flip_any = false, swap = false;  // swap: its halves exchanged (way 4)
+  std::uint32_t live = 0;                                     // a swapped sum's lanes with terms
   bool flip[W] = {};
 };
 
@@ -128,7 +130,7 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
   std::size_t pooled = 0;
   // the partial sums' sign flips as lane bits (p.part[k]'s flips; above p.parts: a way's trial)
   std::uint32_t part_flips[2 * C];
-  bool part_half[2 * C];
+  bool part_swap[2 * C];
   for (std::size_t g = 0; g < p.out_regs; ++g) {
     bool first_of_reg = true;
     const std::size_t reg_part0 = p.parts;  // register g's partial sums start here
@@ -198,7 +200,11 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
         const std::size_t base = pooled;
         std::size_t way_cost = 0, trial_parts = p.parts;
         const int* const by = way == 0 || way == 4 ? by_b : way == 1 ? by_a : way == 2 ? by_rank : by_sign;
-        for (std::size_t m = 0; m < W; ++m) {
+        // way 4 in 8 or more lanes takes the multiplies in two rounds: first those with terms in
+        // both halves, then those in one half, which may then read the shuffles the first made
+        const std::size_t rounds = way == 4 && W >= 8 ? 2 : 1;
+        for (std::size_t mm = 0; mm < rounds * W; ++mm) {
+          const std::size_t m = mm % W;
           // the multiply's terms (lane bits: the lanes with a term, with a negative one); a lane
           // without a term reads the index the others share (a broadcast stays one), else its own
           int term[W], ia[W], ib[W];
@@ -222,6 +228,7 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
             unit = unit && (x.coef == 1 || x.coef == -1);
           }
           if (live_lanes == 0) continue;
+          if (rounds == 2 && (mm < W) != ((live_lanes & ((1u << W / 2) - 1)) != 0 && (live_lanes >> W / 2) != 0)) continue;
           ++multiplies;
           if (live_lanes + 1 != 1u << W)
             for (std::size_t l = 0; l < W; ++l) {
@@ -233,27 +240,41 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
             }
           // way 4: the signs on a's shuffle (an all-negative multiply subtracted instead), b broadcast
           std::uint32_t a_flips = way == 4 && unit && negative != live_lanes ? negative : 0u;
-          // Way 4 in 8 or more lanes: a multiply with terms in the upper half only, whose a lanes
-          // are the low half of a signed shuffle made already (or of the register), runs in half
-          // the lanes on that low half (no shuffle: the narrower register's view) into a partial
-          // sum of half width, inserted into the upper half once: the motor product in one
-          // register [v m] computes m's a.v · b.m terms from the shuffles of [v m] that v's terms
-          // made (4 multiplies of 8 lanes and 4 of 4 lanes, 3 shuffles, 3 xors, 1 insert).
-          bool half = false;
-          if (W >= 8 && way == 4 && (live_lanes & ((1u << W / 2) - 1)) == 0) {
-            const std::uint64_t low = (std::uint64_t(1) << (2 * W)) - 1;  // the low half's codes
-            const std::uint64_t code_h = code_a >> (2 * W);
-            const std::uint32_t flips_h = a_flips >> W / 2;
-            if (code_h == (identity & low) && flips_h == 0) {
-              half = true, code_a = identity, a_flips = 0;
-            } else {
-              for (std::size_t q = 0; q < pooled && !half; ++q)
-                if (pool_tag[q] == 2 * ra && pool_flip[q] != ~0u && (pool_code[q] & low) == code_h &&
-                    (pool_flip[q] & ((1u << W / 2) - 1)) == flips_h)
-                  half = true, code_a = pool_code[q], a_flips = pool_flip[q];
+          // Way 4 in 8 or more lanes: a multiply whose terms lie in one half of the lanes, and
+          // whose a lanes the other half of a signed shuffle made already (or of the register)
+          // holds, is computed there, into a partial sum whose halves are exchanged once when it is
+          // added (one shuffle for the sum, none per multiply): the motor product in one register
+          // [v m] computes m's a.v · b.m terms from the shuffles of [v m] that its other terms
+          // made (8 multiplies, 3 shuffles, 3 xors, 1 exchange).
+          bool swap = false;
+          if (W >= 8 && way == 4) {
+            const std::uint32_t lo = (1u << W / 2) - 1, hi = lo << W / 2;
+            const std::uint64_t lo_code = (std::uint64_t(1) << (2 * W)) - 1;
+            const std::uint32_t target = (live_lanes & lo) == 0 ? hi : lo;
+            bool gaps = false;  // a lane of the target half with terms, but none in this multiply
+            for (std::size_t l = 0; l < W; ++l) gaps = gaps || ((target >> l & 1u) != 0 && term[l] < 0 && live[g * W + l]);
+            if (((live_lanes & lo) == 0 || (live_lanes & hi) == 0) && !gaps) {
+              // the shuffle it needs with its halves exchanged, compared on the half it is computed in
+              const std::uint64_t want = (code_a >> (2 * W)) | ((code_a & lo_code) << (2 * W));
+              const std::uint32_t want_flips = ((a_flips >> W / 2) | (a_flips << W / 2)) & (lo | hi);
+              const std::uint64_t cm = (live_lanes & lo) == 0 ? lo_code : lo_code << (2 * W);
+              const std::uint32_t fm = (live_lanes & lo) == 0 ? lo : hi;
+              bool direct = code_a == identity && a_flips == 0;  // no shuffle needed as it is
+              for (std::size_t q = 0; q < pooled && !direct; ++q)
+                direct = pool_tag[q] == 2 * ra && pool_code[q] == code_a && pool_flip[q] == a_flips;
+              if (!direct || masked) {
+                if ((want & cm) == (identity & cm) && (want_flips & fm) == 0) {
+                  swap = true, code_a = identity, a_flips = 0;
+                } else {
+                  for (std::size_t q = 0; q < pooled && !swap; ++q)
+                    if (pool_tag[q] == 2 * ra && pool_flip[q] != ~0u && (pool_code[q] & cm) == (want & cm) &&
+                        (pool_flip[q] & fm) == (want_flips & fm))
+                      swap = true, code_a = pool_code[q], a_flips = pool_flip[q];
+                }
+              }
             }
-            if (half) {
-              masked = false;
+            if (swap) {
+              masked = false;  // the other half is dropped by the exchange
               for (std::size_t l = 0; l < W; ++l) ia[l] = static_cast<int>(code_a >> (4 * l) & 15u);
             }
           }
@@ -284,18 +305,18 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
           // motor product's m register as one chain of 8 measured slower than two of 4)
           for (std::size_t k = way == 4 ? group_part0 : reg_part0; k < trial_parts && part == trial_parts; ++k) {
             const std::uint32_t d = (flips ^ part_flips[k]) & live_lanes;
-            if ((d == 0 || d == live_lanes) && part_half[k] == half) part = k;
+            if ((d == 0 || d == live_lanes) && part_swap[k] == swap) part = k;
           }
-          if (part == trial_parts) part_flips[trial_parts] = flips, part_half[trial_parts++] = half;
+          if (part == trial_parts) part_flips[trial_parts] = flips, part_swap[trial_parts++] = swap;
           if (pass < 5) {
-            way_cost += part + 1 == trial_parts && (flips != 0 || half) ? 1 : 0;  // its xor, its insert
+            way_cost += part + 1 == trial_parts ? (flips != 0 ? 1 : 0) + (swap ? 1 : 0) : 0;  // its xor, its exchange
             continue;
           }
           // the multiply, and the partial sum that takes its sign flips (none with a coefficient vector)
           packed_column<W> c{};
           c.ra = ra, c.rb = rb, c.masked = masked, c.coef_vec = !unit;
           c.a_same = code_a == identity, c.b_same = code_b == identity;
-          c.b_bcast = way == 4, c.a_flips = a_flips, c.half = half;
+          c.b_bcast = way == 4, c.a_flips = a_flips, c.swap = swap;
           for (std::size_t l = 0; l < W; ++l) {
             c.ai[l] = ia[l], c.bi[l] = ib[l];
             c.coef[l] = term[l] >= 0 ? t[term[l]].coef : 0;
@@ -308,10 +329,10 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
             first_of_reg = false;
             for (std::size_t l = 0; l < W; ++l) x.flip[l] = (flips >> l & 1u) != 0;
             x.flip_any = flips != 0;
-            x.half = half;
+            x.swap = swap, x.live = live_lanes;
             p.xors += x.flip_any ? 1 : 0;
-            p.shuffles += half ? 1 : 0;  // the insert
-            cost += (x.flip_any ? 1 : 0) + (x.first_of_reg ? 0 : 1) + (half ? 1 : 0);
+            p.shuffles += swap ? 1 : 0;  // the exchange
+            cost += (x.flip_any ? 1 : 0) + (x.first_of_reg ? 0 : 1) + (swap ? 1 : 0);
           }
           c.sub = ((flips ^ part_flips[part]) & live_lanes) != 0;
           c.part = static_cast<std::uint32_t>(part);
@@ -388,7 +409,6 @@ struct packed_kernel {
   static constexpr bool chosen_per_item = pays(lp, W);
   using V = typename vector_of<T, W>::type;
   using M = typename vector_of<T, W>::mask_type;
-  using VH = typename vector_of<T, (W >= 8 ? W / 2 : W)>::type;  // a half multiply's (way 4)
   static constexpr std::size_t out_regs = lp.out_regs, a_regs = lp.a_regs, b_regs = lp.b_regs;
   // position to slot (no_operand: none)
   template <class Pos, std::size_t N>
@@ -441,9 +461,8 @@ RGA_ALWAYS_INLINE typename K::V packed_shuffle(const typename K::V* r, const typ
 // signed shuffle once), times b's shuffle or b's lane broadcast from memory (SlotAtB: b's
 // position to slot; bp: b's scalars).
 template <class K, const auto& SlotAtB, std::size_t C, class BP, std::size_t... I>
-RGA_ALWAYS_INLINE void packed_column_emit(typename K::V* part, typename K::VH* hpart, const typename K::V* a,
-                                          const typename K::V* b, const BP& bp, const typename K::V& zero,
-                                          std::index_sequence<I...> lanes) {
+RGA_ALWAYS_INLINE void packed_column_emit(typename K::V* part, const typename K::V* a, const typename K::V* b,
+                                          const BP& bp, const typename K::V& zero, std::index_sequence<I...> lanes) {
   using V = typename K::V;
   using M = typename K::M;
   using T = std::remove_cvref_t<decltype(zero[0])>;
@@ -454,65 +473,46 @@ RGA_ALWAYS_INLINE void packed_column_emit(typename K::V* part, typename K::VH* h
     constexpr S sign_bit = S(std::make_unsigned_t<S>(1) << (8 * sizeof(S) - 1));
     x = (V)((M)x ^ M{((c.a_flips >> I & 1u) != 0 ? sign_bit : S(0))...});
   }
-  T s = T(0);  // b's broadcast
+  // a swapped multiply computes its lanes in the other half (coef in lane l ^ W/2)
+  if constexpr (c.coef_vec) x = x * V{T(c.coef[c.swap ? I ^ (K::W / 2) : I])...};
+  V y;
   if constexpr (c.b_bcast) {
     constexpr std::uint32_t slot = SlotAtB[c.rb * K::W + static_cast<std::size_t>(c.bi[0])];
-    if constexpr (slot != no_operand) s = T(*operand_ptr(bp, slot));
-  }
-  if constexpr (c.half) {
-    // the upper lanes' terms on the low half of a's shuffle, in half the lanes
-    using VH = typename K::VH;
-    constexpr std::size_t H = K::W / 2;
-    VH xh = [&]<std::size_t... J>(std::index_sequence<J...>) { return __builtin_shufflevector(x, x, static_cast<int>(J)...); }(
-        std::make_index_sequence<H>{});
-    if constexpr (c.coef_vec)
-      xh = xh * [&]<std::size_t... J>(std::index_sequence<J...>) { return VH{T(c.coef[H + J])...}; }(std::make_index_sequence<H>{});
-    const VH prod = xh * [&]<std::size_t... J>(std::index_sequence<J...>) { return VH{((void)J, s)...}; }(std::make_index_sequence<H>{});
-    if constexpr (c.starts)
-      hpart[c.part] = prod;
-    else if constexpr (c.sub)
-      hpart[c.part] = hpart[c.part] - prod;
-    else
-      hpart[c.part] = hpart[c.part] + prod;
+    const T s = slot != no_operand ? T(*operand_ptr(bp, slot)) : T(0);
+    y = V{((void)I, s)...};
   } else {
-    if constexpr (c.coef_vec) x = x * V{T(c.coef[I])...};
-    V y;
-    if constexpr (c.b_bcast)
-      y = V{((void)I, s)...};
-    else
-      y = packed_shuffle<K, C, true>(b, zero, lanes);
-    V prod = x * y;
-    if constexpr (c.masked) prod = (V)((M)prod & M{(c.coef[I] == 0 ? 0 : -1)...});
-    if constexpr (c.starts)
-      part[c.part] = prod;
-    else if constexpr (c.sub)
-      part[c.part] = part[c.part] - prod;
-    else
-      part[c.part] = part[c.part] + prod;
+    y = packed_shuffle<K, C, true>(b, zero, lanes);
   }
+  V prod = x * y;
+  if constexpr (c.masked) prod = (V)((M)prod & M{(c.coef[I] == 0 ? 0 : -1)...});
+  if constexpr (c.starts)
+    part[c.part] = prod;
+  else if constexpr (c.sub)
+    part[c.part] = part[c.part] - prod;
+  else
+    part[c.part] = part[c.part] + prod;
 }
 template <class K, const auto& SlotAtB, class BP, std::size_t... C>
-RGA_ALWAYS_INLINE void packed_columns(typename K::V* part, typename K::VH* hpart, const typename K::V* a,
-                                      const typename K::V* b, const BP& bp, std::index_sequence<C...>) {
+RGA_ALWAYS_INLINE void packed_columns(typename K::V* part, const typename K::V* a, const typename K::V* b, const BP& bp,
+                                      std::index_sequence<C...>) {
   const typename K::V zero{};
-  (packed_column_emit<K, SlotAtB, C>(part, hpart, a, b, bp, zero, std::make_index_sequence<K::W>{}), ...);
+  (packed_column_emit<K, SlotAtB, C>(part, a, b, bp, zero, std::make_index_sequence<K::W>{}), ...);
 }
 
 // Partial sum P into its result register: its sign flips (an xor), then the add.
 template <class K, std::size_t P, std::size_t... I>
-RGA_ALWAYS_INLINE void combine_part(typename K::V* acc, const typename K::V* part, const typename K::VH* hpart,
-                                    std::index_sequence<I...>) {
+RGA_ALWAYS_INLINE void combine_part(typename K::V* acc, const typename K::V* part, std::index_sequence<I...>) {
   using V = typename K::V;
   using M = typename K::M;
   using S = std::remove_cvref_t<decltype(M{}[0])>;
   constexpr packed_part<K::W> x = K::lp.part[P];
   constexpr S sign_bit = S(std::make_unsigned_t<S>(1) << (8 * sizeof(S) - 1));
-  V v;
-  if constexpr (x.half) {
-    const typename K::VH z{};  // +0 in the lower half
-    v = __builtin_shufflevector(z, hpart[P], static_cast<int>(I)...);
-  } else {
-    v = part[P];
+  V v = part[P];
+  if constexpr (x.swap) {
+    // the halves exchanged, +0 where the sum has no term (the lanes of the half it was computed in)
+    constexpr bool live[] = {(x.live >> I & 1u) != 0 ...};
+    const V z{};
+    v = __builtin_shufflevector(v, z, (live[I] ? static_cast<int>(I ^ (K::W / 2)) : static_cast<int>(K::W + I))...);
   }
   if constexpr (x.flip_any) v = (V)((M)v ^ M{(x.flip[I] ? sign_bit : S(0))...});
   if constexpr (x.first_of_reg)
@@ -521,9 +521,8 @@ RGA_ALWAYS_INLINE void combine_part(typename K::V* acc, const typename K::V* par
     acc[x.reg] = acc[x.reg] + v;
 }
 template <class K, std::size_t... P>
-RGA_ALWAYS_INLINE void combine_parts(typename K::V* acc, const typename K::V* part, const typename K::VH* hpart,
-                                     std::index_sequence<P...>) {
-  (combine_part<K, P>(acc, part, hpart, std::make_index_sequence<K::W>{}), ...);
+RGA_ALWAYS_INLINE void combine_parts(typename K::V* acc, const typename K::V* part, std::index_sequence<P...>) {
+  (combine_part<K, P>(acc, part, std::make_index_sequence<K::W>{}), ...);
 }
 
 template <class V2, class V, std::size_t... I>
@@ -538,11 +537,10 @@ template <class K, class APos, class BPos, std::size_t NOut, std::size_t NA, std
 RGA_ALWAYS_INLINE void packed_emit(void* dst, const A& a, const B& b) {
   using V = typename K::V;
   V ra[K::a_regs], rb[K::b_regs], acc[K::out_regs], part[K::lp.parts];
-  typename K::VH hpart[K::lp.parts];
   load_positioned<K, K::template slot_at<APos, NA>>(ra, a, std::make_index_sequence<K::a_regs>{});
   load_positioned<K, K::template slot_at<BPos, NB>>(rb, b, std::make_index_sequence<K::b_regs>{});
-  packed_columns<K, K::template slot_at<BPos, NB>>(part, hpart, ra, rb, b, std::make_index_sequence<K::lp.columns>{});
-  combine_parts<K>(acc, part, hpart, std::make_index_sequence<K::lp.parts>{});
+  packed_columns<K, K::template slot_at<BPos, NB>>(part, ra, rb, b, std::make_index_sequence<K::lp.columns>{});
+  combine_parts<K>(acc, part, std::make_index_sequence<K::lp.parts>{});
   if constexpr (K::out_regs == 2 && 2 * sizeof(V) <= lane_bytes) {
     // two registers narrower than the target's: joined into one (one insert) and stored at once,
     // else the caller's copy of the result reads both stores as one wide load, which store
@@ -574,7 +572,7 @@ constexpr void packed_eval(T* out, const A& a, const B& b) {
     for (std::size_t l = 0; l < W; ++l) {
       T v = T(0);  // a masked lane (or a dead one, never stored)
       if (c.coef[l] != 0) {
-        const std::size_t la = c.half ? l - W / 2 : l;  // a half multiply reads the shuffle's low half
+        const std::size_t la = c.swap ? l ^ (W / 2) : l;  // a swapped multiply: the other half's lane
         T x = ra[c.ra * W + static_cast<std::size_t>(c.ai[la])];
         if ((c.a_flips >> la & 1u) != 0) x = -x;  // exact, as the xor
         if (c.coef_vec) x = T(x * T(c.coef[l]));
