@@ -412,6 +412,59 @@ const bool registered = [] {
       for (std::size_t i = 0; i < n_items; ++i) c[i] = hand_sse::compose(a[i], b[i]);
     });
   });
+  // chained products, the intermediate in registers: (a b) c, where the product's broadcast
+  // operand c comes from memory, and a (b c), where it is the intermediate (c: the array a read
+  // backwards); the same loop for the formula and the SSE baseline
+  reg("lanes_motor/formula_chain" + t, [](benchmark::State& st) {
+    auto& d = the_data();
+    const HM *a = items<HM>(d.ma), *b = items<HM>(d.mb);
+    HM* c = items<HM>(d.mc);
+    timed(st, [&] {
+      for (std::size_t i = 0; i < n_items; ++i) c[i] = hand::compose(hand::compose(a[i], b[i]), a[n_items - 1 - i]);
+    });
+  });
+  reg("lanes_motor/sse_chain" + t, [](benchmark::State& st) {
+    auto& d = the_data();
+    const HM *a = items<HM>(d.ma), *b = items<HM>(d.mb);
+    HM* c = items<HM>(d.mc);
+    timed(st, [&] {
+      for (std::size_t i = 0; i < n_items; ++i) c[i] = hand_sse::compose(hand_sse::compose(a[i], b[i]), a[n_items - 1 - i]);
+    });
+  });
+  reg("lanes_motor/rga_chain" + t, [](benchmark::State& st) {
+    auto& d = the_data();
+    const M *a = items<M>(d.ma), *b = items<M>(d.mb);
+    M* c = items<M>(d.mc);
+    timed(st, [&] {
+      for (std::size_t i = 0; i < n_items; ++i)
+        c[i] = M(rga::geometric_antiproduct(M(rga::geometric_antiproduct(a[i], b[i])), a[n_items - 1 - i]));
+    });
+  });
+  reg("lanes_motor/formula_chain_right" + t, [](benchmark::State& st) {
+    auto& d = the_data();
+    const HM *a = items<HM>(d.ma), *b = items<HM>(d.mb);
+    HM* c = items<HM>(d.mc);
+    timed(st, [&] {
+      for (std::size_t i = 0; i < n_items; ++i) c[i] = hand::compose(a[i], hand::compose(b[i], a[n_items - 1 - i]));
+    });
+  });
+  reg("lanes_motor/sse_chain_right" + t, [](benchmark::State& st) {
+    auto& d = the_data();
+    const HM *a = items<HM>(d.ma), *b = items<HM>(d.mb);
+    HM* c = items<HM>(d.mc);
+    timed(st, [&] {
+      for (std::size_t i = 0; i < n_items; ++i) c[i] = hand_sse::compose(a[i], hand_sse::compose(b[i], a[n_items - 1 - i]));
+    });
+  });
+  reg("lanes_motor/rga_chain_right" + t, [](benchmark::State& st) {
+    auto& d = the_data();
+    const M *a = items<M>(d.ma), *b = items<M>(d.mb);
+    M* c = items<M>(d.mc);
+    timed(st, [&] {
+      for (std::size_t i = 0; i < n_items; ++i)
+        c[i] = M(rga::geometric_antiproduct(a[i], M(rga::geometric_antiproduct(b[i], a[n_items - 1 - i]))));
+    });
+  });
   // the forms the motor product may take, whatever the rule picks: the packed kernel in 16-byte
   // lanes (and in 32-byte ones where the target has them), the scalar kernel
   register_motor_form<motor_packed<4>>("packed16");

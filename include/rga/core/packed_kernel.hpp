@@ -21,7 +21,13 @@
 // sign bits; a coefficient other than ±1 goes into a coefficient vector on a's shuffle. Broadcasts
 // give each multiply of a motor product its own flips (three xors per result register); sorted by
 // sign its multiplies need none or all flips but two that need the same one (one xor), which is
-// the hand-SIMD form's quaternion product. No search over candidates and no rescan of the terms
+// the hand-SIMD form's quaternion product. Where the target broadcasts a scalar from memory without
+// a shuffle (AVX), a fourth way: b's lane j broadcast from memory against a's shuffle with the
+// multiply's sign flips xored into it, a signed shuffle made once and shared by every group that
+// reads it; in 8 or more lanes a multiply whose terms lie in one half reads the other half of a
+// signed shuffle made already, into a partial sum whose halves are exchanged once. So the motor
+// product in one 8-lane register [v m] is 3 shuffles, 3 xors, 8 multiplies and the exchange.
+// No search over candidates and no rescan of the terms
 // per multiply: g++'s constant evaluator is slow per step, and this plan is evaluated by every TU
 // that composes two motors (docs/compile_time.md).
 //
@@ -52,14 +58,21 @@ namespace detail::lanes {
 // b_bcast: b's operand is its lane bi[0] broadcast from memory (way 4 below), not a shuffle of its
 // register; a_flips: the lanes of a's shuffle whose sign is flipped (an xor on the shuffle, shared
 // by every multiply that reads the same signed shuffle).
+// swap: the terms lie in one half of the lanes, and the other half of a's (signed) shuffle
+// ai/a_flips holds what they need: computed there, in a partial sum whose halves are exchanged
+// when it is added (way 4); lane l's term reads a's lane ai[l ^ W/2]. Without AVX (no way 4) these
+// are constants: fewer members to initialize in the plan (compile time).
 template <std::size_t W>
 struct packed_column {
-  std::uint32_t part = 0, ra = 0, rb = 0, a_flips = 0;
-  bool starts = false, sub = false, masked = false, coef_vec = false, a_same = false, b_same = false, b_bcast = false;
-  // swap: the terms lie in one half of the lanes, and the other half of a's (signed) shuffle
-  // ai/a_flips holds what they need: computed there, in a partial sum whose halves are exchanged
-  // when it is added (way 4); lane l's term reads a's lane ai[l ^ W/2]
-  bool swap = false;
+  std::uint32_t part = 0, ra = 0, rb = 0;
+  bool starts = false, sub = false, masked = false, coef_vec = false, a_same = false, b_same = false;
+#if defined(__AVX__)
+  std::uint32_t a_flips = 0;
+  bool b_bcast = false, swap = false;
+#else
+  static constexpr std::uint32_t a_flips = 0;
+  static constexpr bool b_bcast = false, swap = false;
+#endif
   int ai[W] = {}, bi[W] = {};
   long long coef[W] = {};
 };
@@ -68,8 +81,14 @@ struct packed_column {
 template <std::size_t W>
 struct packed_part {
   std::uint32_t reg = 0;
-  bool first_of_reg = false, flip_any = false, swap = false;  // swap: its halves exchanged (way 4)
-  std::uint32_t live = 0;                                     // a swapped sum's lanes with terms
+  bool first_of_reg = false, flip_any = false;
+#if defined(__AVX__)
+  bool swap = false;       // its halves exchanged (way 4)
+  std::uint32_t live = 0;  // a swapped sum's lanes with terms
+#else
+  static constexpr bool swap = false;
+  static constexpr std::uint32_t live = 0;
+#endif
   bool flip[W] = {};
 };
 
@@ -96,6 +115,7 @@ struct packed_plan {
 // comment). The cost counts what packed_emit emits: per operand and result register a load or
 // store; per multiply its new shuffles, the coefficient vector, the mask, the multiply and the add
 // into its partial sum; per partial sum its xor and its add into the register.
+// Way 4 is compiled only with AVX (#if: without it SSE2 builds would parse and evaluate its code).
 template <std::size_t Cols, std::size_t W, std::size_t Terms>
 [[nodiscard]] constexpr packed_plan<Cols, W> plan_packed(const kernel_term* terms, std::size_t nt, std::size_t out_count,
                                                         std::size_t na, std::size_t nb, const std::uint32_t* opos,
@@ -125,12 +145,19 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
   // lanes whose sign they flip (way 4's signed shuffles of a; 0: the shuffle itself).
   std::uint64_t identity = 0;
   for (std::size_t l = 0; l < W; ++l) identity |= std::uint64_t(l) << (4 * l);
+#if defined(__AVX__)
   std::uint64_t pool_code[3 * C];  // read below `pooled` only
   std::uint32_t pool_tag[3 * C], pool_flip[3 * C];
+#else
+  std::uint64_t pool_code[2 * C];  // read below `pooled` only
+  std::uint32_t pool_tag[2 * C];
+#endif
   std::size_t pooled = 0;
   // the partial sums' sign flips as lane bits (p.part[k]'s flips; above p.parts: a way's trial)
   std::uint32_t part_flips[2 * C];
+#if defined(__AVX__)
   bool part_swap[2 * C];
+#endif
   for (std::size_t g = 0; g < p.out_regs; ++g) {
     bool first_of_reg = true;
     const std::size_t reg_part0 = p.parts;  // register g's partial sums start here
@@ -187,14 +214,18 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
       // its sign flips add, pass 5 emits the cheapest
       int best = -1;
       std::size_t best_cost = 0, best_multiplies = 0;
+#if defined(__AVX__)
       const std::size_t group_part0 = p.parts;
-      for (int pass = 0; pass < 6; ++pass) {
-        const int way = pass < 5 ? pass : best;
-        if (pass < 5 && (way == 0   ? clash_b
-                         : way == 1 ? clash_a
-                         : way == 2 ? best >= 0 && best_multiplies == most
-                         : way == 3 ? clash_a && clash_b
-                                    : !packed_broadcast_loads || clash_b))
+      constexpr int trials = 5;
+#else
+      constexpr int trials = 4;
+#endif
+      for (int pass = 0; pass <= trials; ++pass) {
+        const int way = pass < trials ? pass : best;
+        if (pass < trials && (way == 0   ? clash_b
+                              : way == 1 ? clash_a
+                              : way == 2 ? best >= 0 && best_multiplies == most
+                                         : clash_a && clash_b))  // way 3 or 4
           continue;
         std::size_t multiplies = 0;
         const std::size_t base = pooled;
@@ -202,9 +233,13 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
         const int* const by = way == 0 || way == 4 ? by_b : way == 1 ? by_a : way == 2 ? by_rank : by_sign;
         // way 4 in 8 or more lanes takes the multiplies in two rounds: first those with terms in
         // both halves, then those in one half, which may then read the shuffles the first made
-        const std::size_t rounds = way == 4 && W >= 8 ? 2 : 1;
-        for (std::size_t mm = 0; mm < rounds * W; ++mm) {
+#if defined(__AVX__)
+        const std::size_t end = way == 4 && W >= 8 ? 2 * W : W;
+        for (std::size_t mm = 0; mm < end; ++mm) {
           const std::size_t m = mm % W;
+#else
+        for (std::size_t m = 0; m < W; ++m) {
+#endif
           // the multiply's terms (lane bits: the lanes with a term, with a negative one); a lane
           // without a term reads the index the others share (a broadcast stays one), else its own
           int term[W], ia[W], ib[W];
@@ -228,7 +263,9 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
             unit = unit && (x.coef == 1 || x.coef == -1);
           }
           if (live_lanes == 0) continue;
-          if (rounds == 2 && (mm < W) != ((live_lanes & ((1u << W / 2) - 1)) != 0 && (live_lanes >> W / 2) != 0)) continue;
+#if defined(__AVX__)
+          if (end == 2 * W && (mm < W) != ((live_lanes & ((1u << W / 2) - 1)) != 0 && (live_lanes >> W / 2) != 0)) continue;
+#endif
           ++multiplies;
           if (live_lanes + 1 != 1u << W)
             for (std::size_t l = 0; l < W; ++l) {
@@ -239,14 +276,20 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
               code_b |= std::uint64_t(ib[l]) << (4 * l);
             }
           // way 4: the signs on a's shuffle (an all-negative multiply subtracted instead), b broadcast
+#if defined(__AVX__)
           std::uint32_t a_flips = way == 4 && unit && negative != live_lanes ? negative : 0u;
+          bool swap = false;
+#else
+          constexpr std::uint32_t a_flips = 0;
+          constexpr bool swap = false, new_x = false, new_bcast = false;
+#endif
           // Way 4 in 8 or more lanes: a multiply whose terms lie in one half of the lanes, and
           // whose a lanes the other half of a signed shuffle made already (or of the register)
           // holds, is computed there, into a partial sum whose halves are exchanged once when it is
           // added (one shuffle for the sum, none per multiply): the motor product in one register
           // [v m] computes m's a.v · b.m terms from the shuffles of [v m] that its other terms
           // made (8 multiplies, 3 shuffles, 3 xors, 1 exchange).
-          bool swap = false;
+#if defined(__AVX__)
           if (W >= 8 && way == 4) {
             const std::uint32_t lo = (1u << W / 2) - 1, hi = lo << W / 2;
             const std::uint64_t lo_code = (std::uint64_t(1) << (2 * W)) - 1;
@@ -278,21 +321,35 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
               for (std::size_t l = 0; l < W; ++l) ia[l] = static_cast<int>(code_a >> (4 * l) & 15u);
             }
           }
-          // (a broadcast from memory is pooled with flips ~0: shared, as the shuffles, but no shuffle)
-          const std::uint32_t b_kind = way == 4 ? ~0u : 0u;
-          bool new_a = code_a != identity, new_x = a_flips != 0, new_b = way == 4 || code_b != identity;
-          for (std::size_t q = 0; q < pooled; ++q) {
-            if (pool_code[q] == code_a && pool_tag[q] == 2 * ra) {
-              new_a = new_a && pool_flip[q] != 0;
-              new_x = new_x && pool_flip[q] != a_flips;
+#endif
+          bool new_a = code_a != identity, new_b = code_b != identity;
+#if defined(__AVX__)
+          bool new_x = false, new_bcast = false;
+          {
+            // (a broadcast from memory is pooled with flips ~0: shared, as the shuffles, but no shuffle)
+            const std::uint32_t b_kind = way == 4 ? ~0u : 0u;
+            new_x = a_flips != 0, new_b = new_b || way == 4;
+            for (std::size_t q = 0; q < pooled; ++q) {
+              if (pool_code[q] == code_a && pool_tag[q] == 2 * ra) {
+                new_a = new_a && pool_flip[q] != 0;
+                new_x = new_x && pool_flip[q] != a_flips;
+              }
+              if (pool_code[q] == code_b && pool_tag[q] == 2 * rb + 1 && pool_flip[q] == b_kind) new_b = false;
             }
-            if (pool_code[q] == code_b && pool_tag[q] == 2 * rb + 1 && pool_flip[q] == b_kind) new_b = false;
+            if (new_a) pool_code[pooled] = code_a, pool_tag[pooled] = 2 * ra, pool_flip[pooled++] = 0;
+            if (new_x) pool_code[pooled] = code_a, pool_tag[pooled] = 2 * ra, pool_flip[pooled++] = a_flips;
+            if (new_b) pool_code[pooled] = code_b, pool_tag[pooled] = 2 * rb + 1, pool_flip[pooled++] = b_kind;
+            new_bcast = new_b && way == 4;  // a load: not counted
+            new_b = new_b && way != 4;
           }
-          if (new_a) pool_code[pooled] = code_a, pool_tag[pooled] = 2 * ra, pool_flip[pooled++] = 0;
-          if (new_x) pool_code[pooled] = code_a, pool_tag[pooled] = 2 * ra, pool_flip[pooled++] = a_flips;
-          if (new_b) pool_code[pooled] = code_b, pool_tag[pooled] = 2 * rb + 1, pool_flip[pooled++] = b_kind;
-          const bool new_bcast = new_b && way == 4;  // a load: not counted
-          new_b = new_b && way != 4;
+#else
+          for (std::size_t q = 0; q < pooled; ++q) {
+            if (pool_code[q] == code_a && pool_tag[q] == 2 * ra) new_a = false;
+            if (pool_code[q] == code_b && pool_tag[q] == 2 * rb + 1) new_b = false;
+          }
+          if (new_a) pool_code[pooled] = code_a, pool_tag[pooled++] = 2 * ra;
+          if (new_b) pool_code[pooled] = code_b, pool_tag[pooled++] = 2 * rb + 1;
+#endif
           const std::size_t ops =
               (new_a ? 1 : 0) + (new_x ? 1 : 0) + (new_b ? 1 : 0) + (masked ? 1 : 0) + (unit ? 0 : 1) + 1;
           way_cost += ops;
@@ -303,12 +360,20 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
           std::size_t part = trial_parts;
           // (way 4: a partial sum of the group's own, one chain of multiply-adds per group: the
           // motor product's m register as one chain of 8 measured slower than two of 4)
+#if defined(__AVX__)
           for (std::size_t k = way == 4 ? group_part0 : reg_part0; k < trial_parts && part == trial_parts; ++k) {
             const std::uint32_t d = (flips ^ part_flips[k]) & live_lanes;
             if ((d == 0 || d == live_lanes) && part_swap[k] == swap) part = k;
           }
-          if (part == trial_parts) part_flips[trial_parts] = flips, part_swap[trial_parts++] = swap;
-          if (pass < 5) {
+          if (part == trial_parts) part_swap[trial_parts] = swap;
+#else
+          for (std::size_t k = reg_part0; k < trial_parts && part == trial_parts; ++k) {
+            const std::uint32_t d = (flips ^ part_flips[k]) & live_lanes;
+            if (d == 0 || d == live_lanes) part = k;
+          }
+#endif
+          if (part == trial_parts) part_flips[trial_parts++] = flips;
+          if (pass < trials) {
             way_cost += part + 1 == trial_parts ? (flips != 0 ? 1 : 0) + (swap ? 1 : 0) : 0;  // its xor, its exchange
             continue;
           }
@@ -316,7 +381,9 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
           packed_column<W> c{};
           c.ra = ra, c.rb = rb, c.masked = masked, c.coef_vec = !unit;
           c.a_same = code_a == identity, c.b_same = code_b == identity;
+#if defined(__AVX__)
           c.b_bcast = way == 4, c.a_flips = a_flips, c.swap = swap;
+#endif
           for (std::size_t l = 0; l < W; ++l) {
             c.ai[l] = ia[l], c.bi[l] = ib[l];
             c.coef[l] = term[l] >= 0 ? t[term[l]].coef : 0;
@@ -329,7 +396,9 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
             first_of_reg = false;
             for (std::size_t l = 0; l < W; ++l) x.flip[l] = (flips >> l & 1u) != 0;
             x.flip_any = flips != 0;
+#if defined(__AVX__)
             x.swap = swap, x.live = live_lanes;
+#endif
             p.xors += x.flip_any ? 1 : 0;
             p.shuffles += swap ? 1 : 0;  // the exchange
             cost += (x.flip_any ? 1 : 0) + (x.first_of_reg ? 0 : 1) + (swap ? 1 : 0);
@@ -346,7 +415,7 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
           }
           p.cols[p.columns++] = c;
         }
-        if (pass < 5) {
+        if (pass < trials) {
           pooled = base;
           if (best < 0 || way_cost < best_cost) best = way, best_cost = way_cost, best_multiplies = multiplies;
         }
@@ -363,10 +432,13 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
 // slot to position: the members' order in memory for a named type, so that a register is one
 // load or store of consecutive members). The width: four lanes (16 bytes of float, also where the
 // target has wider registers), or the smallest width of at least 16 bytes that holds the largest
-// of the three if that is fewer, at most the target's lanes (kernel_width); ForceW: this width
-// instead. Four lanes are the halves of a 3D motor (the hand-SIMD form's registers); eight lanes
-// of float measured slower with AVX-512 (bench/lanes.cpp, rows lanes_motor/packed16 and packed32:
-// 3.4 ns against 2.5 per motor product in a loop, 3.7 against 2.8 per call).
+// of the three if that is fewer, at most the target's lanes (kernel_width); for float where the
+// target broadcasts from memory (AVX) also twice that, taken where its plan pays and weighs less
+// (shuffles twice); ForceW: this width alone. Four lanes are the halves of a 3D motor (the
+// hand-SIMD form's registers). Eight lanes with the sign-sorted way measured slower with AVX-512
+// (3.4 ns against 2.5 per motor product in a loop); with way 4's broadcasts and exchanged halves
+// they are the fastest form (bench/lanes.cpp, rows lanes_motor/packed16 and packed32;
+// docs/benchmarks.md).
 template <class T, class L, std::size_t NT, std::size_t NOut, std::size_t NA, std::size_t NB, class APos, class BPos,
           class OPos, std::size_t ForceW = 0>
 struct packed_kernel {
@@ -377,17 +449,27 @@ struct packed_kernel {
   static constexpr std::size_t max_packed_terms = 64, planned = NT <= max_packed_terms ? NT : 0;
   // A direct call, not a lambda: g++ pays a lambda initializer's evaluation about twice (0.04 G
   // instructions for the motor product's plan, docs/compile_time.md). nt = 0: not ok.
+#if defined(__AVX__)
   static constexpr packed_plan<NT, narrow> lp_narrow = plan_packed<NT, narrow, planned>(
       L::terms, planned, NOut, NA, NB, OPos::pos.data(), APos::pos.data(), BPos::pos.data());
   // Twice the lanes where the target has them and broadcasts from memory (float with AVX): one
-  // register for a motor, whose way-4 plan needs half the multiplies (its half-width ones).
+  // register for a motor, whose way-4 plan needs two thirds of the multiplies of two registers.
   static constexpr std::size_t wide_w = ForceW == 0 && packed_broadcast_loads && sizeof(T) == 4 && largest > narrow &&
                                                 2 * narrow * sizeof(T) <= lane_bytes
                                             ? 2 * narrow
                                             : 0;
-  static constexpr packed_plan<wide_w == 0 ? 1 : NT, wide_w == 0 ? 1 : wide_w> lp_wide =
-      plan_packed<wide_w == 0 ? 1 : NT, wide_w == 0 ? 1 : wide_w, wide_w == 0 ? 0 : planned>(
-          L::terms, wide_w == 0 ? 0 : planned, NOut, NA, NB, OPos::pos.data(), APos::pos.data(), BPos::pos.data());
+  // (not planned, nor its planner instantiated, where it cannot be taken: compile time)
+  static constexpr auto plan_wide() {
+    if constexpr (wide_w == 0) {
+      packed_plan<1, 1> none{};
+      none.ok = false;
+      return none;
+    } else {
+      return plan_packed<NT, wide_w, planned>(L::terms, planned, NOut, NA, NB, OPos::pos.data(), APos::pos.data(),
+                                              BPos::pos.data());
+    }
+  }
+  static constexpr auto lp_wide = plan_wide();
   // The per-item rule (per_item_lanes_pay, core/lanes.hpp) for registers of w lanes; lane_cost
   // counts the shuffles once.
   template <class P>
@@ -406,7 +488,14 @@ struct packed_kernel {
       return n;
   }
   static constexpr const packed_plan<NT, W>& lp = pick<wide>(lp_narrow, lp_wide);
-  static constexpr bool chosen_per_item = pays(lp, W);
+#else
+  static constexpr std::size_t W = narrow;
+  static constexpr packed_plan<NT, W> lp = plan_packed<NT, W, planned>(L::terms, planned, NOut, NA, NB, OPos::pos.data(),
+                                                                       APos::pos.data(), BPos::pos.data());
+#endif
+  static constexpr bool chosen_per_item =
+      lane_kernel_scalar<T> && lp.ok &&
+      per_item_lanes_pay(lp.shuffles, lp.lane_cost - lp.shuffles, lp.scalar_cost, W * sizeof(T));
   using V = typename vector_of<T, W>::type;
   using M = typename vector_of<T, W>::mask_type;
   static constexpr std::size_t out_regs = lp.out_regs, a_regs = lp.a_regs, b_regs = lp.b_regs;
