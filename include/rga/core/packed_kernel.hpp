@@ -546,6 +546,7 @@ RGA_ALWAYS_INLINE typename K::V packed_shuffle(const typename K::V* r, const typ
   }
 }
 
+#if defined(__AVX__)
 // Multiply C into its partial sum: a's shuffle (its sign flips xored in: the compiler makes each
 // signed shuffle once), times b's shuffle or b's lane broadcast from memory (SlotAtB: b's
 // position to slot; bp: b's scalars).
@@ -587,6 +588,34 @@ RGA_ALWAYS_INLINE void packed_columns(typename K::V* part, const typename K::V* 
   const typename K::V zero{};
   (packed_column_emit<K, SlotAtB, C>(part, a, b, bp, zero, std::make_index_sequence<K::W>{}), ...);
 }
+#else
+// Multiply C into its partial sum (without AVX: no broadcasts from memory and no signed shuffles,
+// way 4 is not planned; the narrower signature: compile time).
+template <class K, std::size_t C, std::size_t... I>
+RGA_ALWAYS_INLINE void packed_column_emit(typename K::V* part, const typename K::V* a, const typename K::V* b,
+                                          const typename K::V& zero, std::index_sequence<I...> lanes) {
+  using V = typename K::V;
+  using M = typename K::M;
+  using T = std::remove_cvref_t<decltype(zero[0])>;
+  constexpr packed_column<K::W> c = K::lp.cols[C];
+  V x = packed_shuffle<K, C, false>(a, zero, lanes);
+  if constexpr (c.coef_vec) x = x * V{T(c.coef[I])...};
+  V prod = x * packed_shuffle<K, C, true>(b, zero, lanes);
+  if constexpr (c.masked) prod = (V)((M)prod & M{(c.coef[I] == 0 ? 0 : -1)...});
+  if constexpr (c.starts)
+    part[c.part] = prod;
+  else if constexpr (c.sub)
+    part[c.part] = part[c.part] - prod;
+  else
+    part[c.part] = part[c.part] + prod;
+}
+template <class K, std::size_t... C>
+RGA_ALWAYS_INLINE void packed_columns(typename K::V* part, const typename K::V* a, const typename K::V* b,
+                                      std::index_sequence<C...>) {
+  const typename K::V zero{};
+  (packed_column_emit<K, C>(part, a, b, zero, std::make_index_sequence<K::W>{}), ...);
+}
+#endif
 
 // Partial sum P into its result register: its sign flips (an xor), then the add.
 template <class K, std::size_t P, std::size_t... I>
@@ -628,7 +657,11 @@ RGA_ALWAYS_INLINE void packed_emit(void* dst, const A& a, const B& b) {
   V ra[K::a_regs], rb[K::b_regs], acc[K::out_regs], part[K::lp.parts];
   load_positioned<K, K::template slot_at<APos, NA>>(ra, a, std::make_index_sequence<K::a_regs>{});
   load_positioned<K, K::template slot_at<BPos, NB>>(rb, b, std::make_index_sequence<K::b_regs>{});
+#if defined(__AVX__)
   packed_columns<K, K::template slot_at<BPos, NB>>(part, ra, rb, b, std::make_index_sequence<K::lp.columns>{});
+#else
+  packed_columns<K>(part, ra, rb, std::make_index_sequence<K::lp.columns>{});
+#endif
   combine_parts<K>(acc, part, std::make_index_sequence<K::lp.parts>{});
   if constexpr (K::out_regs == 2 && 2 * sizeof(V) <= lane_bytes) {
     // two registers narrower than the target's: joined into one (one insert) and stored at once,
