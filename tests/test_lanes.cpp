@@ -369,10 +369,10 @@ TEST_CASE("transform in float on lanes agrees with the formula in double", "[lan
   }
 }
 
-// The packed motor products (what the per-item rule picks with 16-byte lanes, and binary_product
-// then runs: core/packed_kernel.hpp). On small integers every product and sum is exact in float, so
-// any order of the sums gives the exact value: the product in long double, term by term from
-// Lengyel's table through the scalar kernel.
+// The packed motor products (what the per-item rule picks, 4 lanes with SSE2 and 8 with AVX, and
+// binary_product then runs: core/packed_kernel.hpp). On small integers every product and sum is
+// exact in float, so any order of the sums gives the exact value: the product in long double, term
+// by term from Lengyel's table through the scalar kernel.
 template <class Op>
 void check_packed_motor_product_exact() {
   using Plan = detail::binary_plan<rigid3, Op, shape_of<motor<float>>, shape_of<motor<float>>>;

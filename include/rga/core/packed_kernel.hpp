@@ -116,7 +116,9 @@ struct packed_plan {
 // store; per multiply its new shuffles, the coefficient vector, the mask, the multiply and the add
 // into its partial sum; per partial sum its xor and its add into the register.
 // Way 4 is compiled only with AVX (#if: without it SSE2 builds would parse and evaluate its code).
-template <std::size_t Cols, std::size_t W, std::size_t Terms>
+// Only4: way 4 alone (packed_kernel's wide plan: the other ways measured slower in 8 lanes, and
+// each way tried costs compile time).
+template <std::size_t Cols, std::size_t W, std::size_t Terms, bool Only4 = false>
 [[nodiscard]] constexpr packed_plan<Cols, W> plan_packed(const kernel_term* terms, std::size_t nt, std::size_t out_count,
                                                         std::size_t na, std::size_t nb, const std::uint32_t* opos,
                                                         const std::uint32_t* apos, const std::uint32_t* bpos) {
@@ -196,7 +198,7 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
       // l, l + 1, ... (mod W), so that the first multiply reads the operand as it is where the
       // signs allow (no shuffle).
       int by_sign[W * W] = {};
-      if (!(clash_a && clash_b)) {
+      if (!Only4 && !(clash_a && clash_b)) {
         const int* const src = clash_b ? by_a : by_b;
         for (std::size_t l = 0; l < W; ++l) {
           std::size_t pos = 0, neg = most - negatives[l];
@@ -222,10 +224,10 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
 #endif
       for (int pass = 0; pass <= trials; ++pass) {
         const int way = pass < trials ? pass : best;
-        if (pass < trials && (way == 0   ? clash_b
-                              : way == 1 ? clash_a
-                              : way == 2 ? best >= 0 && best_multiplies == most
-                                         : clash_a && clash_b))  // way 3 or 4
+        if (pass < trials && ((Only4 && way != 4) || (way == 0   ? clash_b
+                                                       : way == 1 ? clash_a
+                                                       : way == 2 ? best >= 0 && best_multiplies == most
+                                                                  : clash_a && clash_b)))  // way 3 or 4
           continue;
         std::size_t multiplies = 0;
         const std::size_t base = pooled;
@@ -465,7 +467,7 @@ struct packed_kernel {
       none.ok = false;
       return none;
     } else {
-      return plan_packed<NT, wide_w, planned>(L::terms, planned, NOut, NA, NB, OPos::pos.data(), APos::pos.data(),
+      return plan_packed<NT, wide_w, planned, true>(L::terms, planned, NOut, NA, NB, OPos::pos.data(), APos::pos.data(),
                                               BPos::pos.data());
     }
   }
