@@ -118,7 +118,11 @@ struct packed_plan {
 // Way 4 is compiled only with AVX (#if: without it SSE2 builds would parse and evaluate its code).
 // Only4: way 4 alone (packed_kernel's wide plan: the other ways measured slower in 8 lanes, and
 // each way tried costs compile time).
+#if defined(__AVX__)
 template <std::size_t Cols, std::size_t W, std::size_t Terms, bool Only4 = false>
+#else
+template <std::size_t Cols, std::size_t W, std::size_t Terms>
+#endif
 [[nodiscard]] constexpr packed_plan<Cols, W> plan_packed(const kernel_term* terms, std::size_t nt, std::size_t out_count,
                                                         std::size_t na, std::size_t nb, const std::uint32_t* opos,
                                                         const std::uint32_t* apos, const std::uint32_t* bpos) {
@@ -198,7 +202,11 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms, bool Only4 = false
       // l, l + 1, ... (mod W), so that the first multiply reads the operand as it is where the
       // signs allow (no shuffle).
       int by_sign[W * W] = {};
+#if defined(__AVX__)
       if (!Only4 && !(clash_a && clash_b)) {
+#else
+      if (!(clash_a && clash_b)) {
+#endif
         const int* const src = clash_b ? by_a : by_b;
         for (std::size_t l = 0; l < W; ++l) {
           std::size_t pos = 0, neg = most - negatives[l];
@@ -224,11 +232,19 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms, bool Only4 = false
 #endif
       for (int pass = 0; pass <= trials; ++pass) {
         const int way = pass < trials ? pass : best;
+#if defined(__AVX__)
         if (pass < trials && ((Only4 && way != 4) || (way == 0   ? clash_b
                                                        : way == 1 ? clash_a
                                                        : way == 2 ? best >= 0 && best_multiplies == most
                                                                   : clash_a && clash_b)))  // way 3 or 4
           continue;
+#else
+        if (pass < trials && (way == 0   ? clash_b
+                              : way == 1 ? clash_a
+                              : way == 2 ? best >= 0 && best_multiplies == most
+                                         : clash_a && clash_b))
+          continue;
+#endif
         std::size_t multiplies = 0;
         const std::size_t base = pooled;
         std::size_t way_cost = 0, trial_parts = p.parts;
@@ -445,13 +461,14 @@ template <class T, class L, std::size_t NT, std::size_t NOut, std::size_t NA, st
           class OPos, std::size_t ForceW = 0>
 struct packed_kernel {
   static constexpr std::size_t largest = NOut > NA ? (NOut > NB ? NOut : NB) : (NA > NB ? NA : NB);
-  static constexpr std::size_t narrow = ForceW != 0 ? ForceW : kernel_width<T>(largest < 4 ? largest : 4);
   // Planned for at most 64 terms (every product of two named types; a dense product's 256 terms
   // would cost more compile time than its lanes could pay back).
-  static constexpr std::size_t max_packed_terms = 64, planned = NT <= max_packed_terms ? NT : 0;
+  static constexpr std::size_t max_packed_terms = 64;
   // A direct call, not a lambda: g++ pays a lambda initializer's evaluation about twice (0.04 G
   // instructions for the motor product's plan, docs/compile_time.md). nt = 0: not ok.
 #if defined(__AVX__)
+  static constexpr std::size_t narrow = ForceW != 0 ? ForceW : kernel_width<T>(largest < 4 ? largest : 4);
+  static constexpr std::size_t planned = NT <= max_packed_terms ? NT : 0;
   static constexpr packed_plan<NT, narrow> lp_narrow = plan_packed<NT, narrow, planned>(
       L::terms, planned, NOut, NA, NB, OPos::pos.data(), APos::pos.data(), BPos::pos.data());
   // Twice the lanes where the target has them and broadcasts from memory (float with AVX): one
@@ -491,9 +508,9 @@ struct packed_kernel {
   }
   static constexpr const packed_plan<NT, W>& lp = pick<wide>(lp_narrow, lp_wide);
 #else
-  static constexpr std::size_t W = narrow;
-  static constexpr packed_plan<NT, W> lp = plan_packed<NT, W, planned>(L::terms, planned, NOut, NA, NB, OPos::pos.data(),
-                                                                       APos::pos.data(), BPos::pos.data());
+  static constexpr std::size_t W = ForceW != 0 ? ForceW : kernel_width<T>(largest < 4 ? largest : 4);
+  static constexpr packed_plan<NT, W> lp = plan_packed<NT, W, (NT <= max_packed_terms ? NT : 0)>(
+      L::terms, NT <= max_packed_terms ? NT : 0, NOut, NA, NB, OPos::pos.data(), APos::pos.data(), BPos::pos.data());
 #endif
   static constexpr bool chosen_per_item =
       lane_kernel_scalar<T> && lp.ok &&
