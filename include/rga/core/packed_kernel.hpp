@@ -21,7 +21,13 @@
 // sign bits; a coefficient other than ±1 goes into a coefficient vector on a's shuffle. Broadcasts
 // give each multiply of a motor product its own flips (three xors per result register); sorted by
 // sign its multiplies need none or all flips but two that need the same one (one xor), which is
-// the hand-SIMD form's quaternion product. No search over candidates and no rescan of the terms
+// the hand-SIMD form's quaternion product. Where the target broadcasts a scalar from memory without
+// a shuffle (AVX), a fourth way: b's lane j broadcast from memory against a's shuffle with the
+// multiply's sign flips xored into it, a signed shuffle made once and shared by every group that
+// reads it; in 8 or more lanes a multiply whose terms lie in one half reads the other half of a
+// signed shuffle made already, into a partial sum whose halves are exchanged once. So the motor
+// product in one 8-lane register [v m] is 3 shuffles, 3 xors, 8 multiplies and the exchange.
+// No search over candidates and no rescan of the terms
 // per multiply: g++'s constant evaluator is slow per step, and this plan is evaluated by every TU
 // that composes two motors (docs/compile_time.md).
 //
@@ -49,10 +55,24 @@ namespace detail::lanes {
 
 // A multiply of a packed plan: lane l is (a[ra][ai[l]] · coef[l] if coef_vec) · b[rb][bi[l]] into
 // partial sum `part`; coef[l] = 0: no term in lane l (masked to +0 where the lane's slot is live).
+// b_bcast: b's operand is its lane bi[0] broadcast from memory (way 4 below), not a shuffle of its
+// register; a_flips: the lanes of a's shuffle whose sign is flipped (an xor on the shuffle, shared
+// by every multiply that reads the same signed shuffle).
+// swap: the terms lie in one half of the lanes, and the other half of a's (signed) shuffle
+// ai/a_flips holds what they need: computed there, in a partial sum whose halves are exchanged
+// when it is added (way 4); lane l's term reads a's lane ai[l ^ W/2]. Without AVX (no way 4) these
+// are constants: fewer members to initialize in the plan (compile time).
 template <std::size_t W>
 struct packed_column {
   std::uint32_t part = 0, ra = 0, rb = 0;
   bool starts = false, sub = false, masked = false, coef_vec = false, a_same = false, b_same = false;
+#if defined(__AVX__)
+  std::uint32_t a_flips = 0;
+  bool b_bcast = false, swap = false;
+#else
+  static constexpr std::uint32_t a_flips = 0;
+  static constexpr bool b_bcast = false, swap = false;
+#endif
   int ai[W] = {}, bi[W] = {};
   long long coef[W] = {};
 };
@@ -62,14 +82,30 @@ template <std::size_t W>
 struct packed_part {
   std::uint32_t reg = 0;
   bool first_of_reg = false, flip_any = false;
+#if defined(__AVX__)
+  bool swap = false;       // its halves exchanged (way 4)
+  std::uint32_t live = 0;  // a swapped sum's lanes with terms
+#else
+  static constexpr bool swap = false;
+  static constexpr std::uint32_t live = 0;
+#endif
   bool flip[W] = {};
 };
+
+// Whether the target broadcasts a scalar from memory without a shuffle (AVX's vbroadcastss is a
+// load; SSE2 needs a load and a shuffle): way 4 of plan_packed is tried only there.
+#if defined(__AVX__)
+inline constexpr bool packed_broadcast_loads = true;
+#else
+inline constexpr bool packed_broadcast_loads = false;
+#endif
 
 template <std::size_t Cols, std::size_t W>
 struct packed_plan {
   bool ok = true;
   std::size_t columns = 0, parts = 0, out_regs = 0, a_regs = 0, b_regs = 0;
   std::size_t lane_cost = 0, scalar_cost = 0, shuffles = 0, xors = 0;  // shuffles, xors: included in lane_cost
+  std::size_t broadcasts = 0;  // b's lanes broadcast from memory (way 4): loads, not in lane_cost
   packed_column<W> cols[Cols == 0 ? 1 : Cols] = {};
   packed_part<W> part[Cols == 0 ? 1 : Cols] = {};
 };
@@ -79,7 +115,14 @@ struct packed_plan {
 // comment). The cost counts what packed_emit emits: per operand and result register a load or
 // store; per multiply its new shuffles, the coefficient vector, the mask, the multiply and the add
 // into its partial sum; per partial sum its xor and its add into the register.
+// Way 4 is compiled only with AVX (#if: without it SSE2 builds would parse and evaluate its code).
+// Only4: way 4 alone (packed_kernel's wide plan: the other ways measured slower in 8 lanes, and
+// each way tried costs compile time).
+#if defined(__AVX__)
+template <std::size_t Cols, std::size_t W, std::size_t Terms, bool Only4 = false>
+#else
 template <std::size_t Cols, std::size_t W, std::size_t Terms>
+#endif
 [[nodiscard]] constexpr packed_plan<Cols, W> plan_packed(const kernel_term* terms, std::size_t nt, std::size_t out_count,
                                                         std::size_t na, std::size_t nb, const std::uint32_t* opos,
                                                         const std::uint32_t* apos, const std::uint32_t* bpos) {
@@ -104,14 +147,23 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
   bool used[C] = {};
   bool live[C + W] = {};  // the positions with terms
   for (std::size_t k = 0; k < nt; ++k) live[t[k].slot] = true;
-  // A shuffle as 4 bits per lane; the shuffles made so far, tagged 2 reg + (0: a, 1: b).
+  // A shuffle as 4 bits per lane; the shuffles made so far, tagged 2 reg + (0: a, 1: b), with the
+  // lanes whose sign they flip (way 4's signed shuffles of a; 0: the shuffle itself).
   std::uint64_t identity = 0;
   for (std::size_t l = 0; l < W; ++l) identity |= std::uint64_t(l) << (4 * l);
+#if defined(__AVX__)
+  std::uint64_t pool_code[3 * C];  // read below `pooled` only
+  std::uint32_t pool_tag[3 * C], pool_flip[3 * C];
+#else
   std::uint64_t pool_code[2 * C];  // read below `pooled` only
   std::uint32_t pool_tag[2 * C];
+#endif
   std::size_t pooled = 0;
   // the partial sums' sign flips as lane bits (p.part[k]'s flips; above p.parts: a way's trial)
   std::uint32_t part_flips[2 * C];
+#if defined(__AVX__)
+  bool part_swap[2 * C];
+#endif
   for (std::size_t g = 0; g < p.out_regs; ++g) {
     bool first_of_reg = true;
     const std::size_t reg_part0 = p.parts;  // register g's partial sums start here
@@ -150,7 +202,11 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
       // l, l + 1, ... (mod W), so that the first multiply reads the operand as it is where the
       // signs allow (no shuffle).
       int by_sign[W * W] = {};
+#if defined(__AVX__)
+      if (!Only4 && !(clash_a && clash_b)) {
+#else
       if (!(clash_a && clash_b)) {
+#endif
         const int* const src = clash_b ? by_a : by_b;
         for (std::size_t l = 0; l < W; ++l) {
           std::size_t pos = 0, neg = most - negatives[l];
@@ -159,22 +215,49 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
         }
       }
       // way 0: broadcasts of b, 1: broadcasts of a, 2: each lane's terms in list order (counted
-      // only where neither broadcast way reaches the fewest multiplies), 3: sorted by sign (above);
-      // passes 0-3 count a way's operations with the xors its sign flips add, pass 4 emits the cheapest
+      // only where neither broadcast way reaches the fewest multiplies), 3: sorted by sign (above),
+      // 4 (where the target broadcasts from memory without a shuffle): b's lanes broadcast from
+      // memory (loads, not counted), each against a's shuffle with its multiply's signs flipped in
+      // it, so that a signed shuffle is made once and shared by every group that reads it (the
+      // motor product: 6 signed shuffles of a's two registers serve its three quaternion-like
+      // products, the v·v, v·m and m·v groups); passes 0-4 count a way's operations with the xors
+      // its sign flips add, pass 5 emits the cheapest
       int best = -1;
       std::size_t best_cost = 0, best_multiplies = 0;
-      for (int pass = 0; pass < 5; ++pass) {
-        const int way = pass < 4 ? pass : best;
-        if (pass < 4 && (way == 0   ? clash_b
-                         : way == 1 ? clash_a
-                         : way == 2 ? best >= 0 && best_multiplies == most
-                                    : clash_a && clash_b))
+#if defined(__AVX__)
+      const std::size_t group_part0 = p.parts;
+      constexpr int trials = 5;
+#else
+      constexpr int trials = 4;
+#endif
+      for (int pass = 0; pass <= trials; ++pass) {
+        const int way = pass < trials ? pass : best;
+#if defined(__AVX__)
+        if (pass < trials && ((Only4 && way != 4) || (way == 0   ? clash_b
+                                                       : way == 1 ? clash_a
+                                                       : way == 2 ? best >= 0 && best_multiplies == most
+                                                                  : clash_a && clash_b)))  // way 3 or 4
           continue;
+#else
+        if (pass < trials && (way == 0   ? clash_b
+                              : way == 1 ? clash_a
+                              : way == 2 ? best >= 0 && best_multiplies == most
+                                         : clash_a && clash_b))
+          continue;
+#endif
         std::size_t multiplies = 0;
         const std::size_t base = pooled;
         std::size_t way_cost = 0, trial_parts = p.parts;
-        const int* const by = way == 0 ? by_b : way == 1 ? by_a : way == 2 ? by_rank : by_sign;
+        const int* const by = way == 0 || way == 4 ? by_b : way == 1 ? by_a : way == 2 ? by_rank : by_sign;
+        // way 4 in 8 or more lanes takes the multiplies in two rounds: first those with terms in
+        // both halves, then those in one half, which may then read the shuffles the first made
+#if defined(__AVX__)
+        const std::size_t end = way == 4 && W >= 8 ? 2 * W : W;
+        for (std::size_t mm = 0; mm < end; ++mm) {
+          const std::size_t m = mm % W;
+#else
         for (std::size_t m = 0; m < W; ++m) {
+#endif
           // the multiply's terms (lane bits: the lanes with a term, with a negative one); a lane
           // without a term reads the index the others share (a broadcast stays one), else its own
           int term[W], ia[W], ib[W];
@@ -198,6 +281,9 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
             unit = unit && (x.coef == 1 || x.coef == -1);
           }
           if (live_lanes == 0) continue;
+#if defined(__AVX__)
+          if (end == 2 * W && (mm < W) != ((live_lanes & ((1u << W / 2) - 1)) != 0 && (live_lanes >> W / 2) != 0)) continue;
+#endif
           ++multiplies;
           if (live_lanes + 1 != 1u << W)
             for (std::size_t l = 0; l < W; ++l) {
@@ -207,32 +293,115 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
               code_a |= std::uint64_t(ia[l]) << (4 * l);
               code_b |= std::uint64_t(ib[l]) << (4 * l);
             }
+          // way 4: the signs on a's shuffle (an all-negative multiply subtracted instead), b broadcast
+#if defined(__AVX__)
+          std::uint32_t a_flips = way == 4 && unit && negative != live_lanes ? negative : 0u;
+          bool swap = false;
+#else
+          constexpr std::uint32_t a_flips = 0;
+          constexpr bool swap = false, new_x = false, new_bcast = false;
+#endif
+          // Way 4 in 8 or more lanes: a multiply whose terms lie in one half of the lanes, and
+          // whose a lanes the other half of a signed shuffle made already (or of the register)
+          // holds, is computed there, into a partial sum whose halves are exchanged once when it is
+          // added (one shuffle for the sum, none per multiply): the motor product in one register
+          // [v m] computes m's a.v · b.m terms from the shuffles of [v m] that its other terms
+          // made (8 multiplies, 3 shuffles, 3 xors, 1 exchange).
+#if defined(__AVX__)
+          if (W >= 8 && way == 4) {
+            const std::uint32_t lo = (1u << W / 2) - 1, hi = lo << W / 2;
+            const std::uint64_t lo_code = (std::uint64_t(1) << (2 * W)) - 1;
+            const std::uint32_t target = (live_lanes & lo) == 0 ? hi : lo;
+            bool gaps = false;  // a lane of the target half with terms, but none in this multiply
+            for (std::size_t l = 0; l < W; ++l) gaps = gaps || ((target >> l & 1u) != 0 && term[l] < 0 && live[g * W + l]);
+            if (((live_lanes & lo) == 0 || (live_lanes & hi) == 0) && !gaps) {
+              // the shuffle it needs with its halves exchanged, compared on the half it is computed in
+              const std::uint64_t want = (code_a >> (2 * W)) | ((code_a & lo_code) << (2 * W));
+              const std::uint32_t want_flips = ((a_flips >> W / 2) | (a_flips << W / 2)) & (lo | hi);
+              const std::uint64_t cm = (live_lanes & lo) == 0 ? lo_code : lo_code << (2 * W);
+              const std::uint32_t fm = (live_lanes & lo) == 0 ? lo : hi;
+              bool direct = code_a == identity && a_flips == 0;  // no shuffle needed as it is
+              for (std::size_t q = 0; q < pooled && !direct; ++q)
+                direct = pool_tag[q] == 2 * ra && pool_code[q] == code_a && pool_flip[q] == a_flips;
+              if (!direct || masked) {
+                if ((want & cm) == (identity & cm) && (want_flips & fm) == 0) {
+                  swap = true, code_a = identity, a_flips = 0;
+                } else {
+                  for (std::size_t q = 0; q < pooled && !swap; ++q)
+                    if (pool_tag[q] == 2 * ra && pool_flip[q] != ~0u && (pool_code[q] & cm) == (want & cm) &&
+                        (pool_flip[q] & fm) == (want_flips & fm))
+                      swap = true, code_a = pool_code[q], a_flips = pool_flip[q];
+                }
+              }
+            }
+            if (swap) {
+              masked = false;  // the other half is dropped by the exchange
+              for (std::size_t l = 0; l < W; ++l) ia[l] = static_cast<int>(code_a >> (4 * l) & 15u);
+            }
+          }
+#endif
           bool new_a = code_a != identity, new_b = code_b != identity;
+#if defined(__AVX__)
+          bool new_x = false, new_bcast = false;
+          {
+            // (a broadcast from memory is pooled with flips ~0: shared, as the shuffles, but no shuffle)
+            const std::uint32_t b_kind = way == 4 ? ~0u : 0u;
+            new_x = a_flips != 0, new_b = new_b || way == 4;
+            for (std::size_t q = 0; q < pooled; ++q) {
+              if (pool_code[q] == code_a && pool_tag[q] == 2 * ra) {
+                new_a = new_a && pool_flip[q] != 0;
+                new_x = new_x && pool_flip[q] != a_flips;
+              }
+              if (pool_code[q] == code_b && pool_tag[q] == 2 * rb + 1 && pool_flip[q] == b_kind) new_b = false;
+            }
+            if (new_a) pool_code[pooled] = code_a, pool_tag[pooled] = 2 * ra, pool_flip[pooled++] = 0;
+            if (new_x) pool_code[pooled] = code_a, pool_tag[pooled] = 2 * ra, pool_flip[pooled++] = a_flips;
+            if (new_b) pool_code[pooled] = code_b, pool_tag[pooled] = 2 * rb + 1, pool_flip[pooled++] = b_kind;
+            new_bcast = new_b && way == 4;  // a load: not counted
+            new_b = new_b && way != 4;
+          }
+#else
           for (std::size_t q = 0; q < pooled; ++q) {
             if (pool_code[q] == code_a && pool_tag[q] == 2 * ra) new_a = false;
             if (pool_code[q] == code_b && pool_tag[q] == 2 * rb + 1) new_b = false;
           }
           if (new_a) pool_code[pooled] = code_a, pool_tag[pooled++] = 2 * ra;
           if (new_b) pool_code[pooled] = code_b, pool_tag[pooled++] = 2 * rb + 1;
-          const std::size_t ops = (new_a ? 1 : 0) + (new_b ? 1 : 0) + (masked ? 1 : 0) + (unit ? 0 : 1) + 1;
+#endif
+          const std::size_t ops =
+              (new_a ? 1 : 0) + (new_x ? 1 : 0) + (new_b ? 1 : 0) + (masked ? 1 : 0) + (unit ? 0 : 1) + 1;
           way_cost += ops;
-          // the sign flips (none with a coefficient vector) and the partial sum of register g that
-          // takes them, one with the same or the opposite flips on the lanes with a term, else a new one
-          const std::uint32_t flips = unit ? negative : 0u;
+          // the sign flips (none with a coefficient vector, none left where way 4 flips a's
+          // shuffle) and the partial sum of register g that takes them, one with the same or the
+          // opposite flips on the lanes with a term, else a new one
+          const std::uint32_t flips = unit && a_flips == 0 ? negative : 0u;
           std::size_t part = trial_parts;
+          // (way 4: a partial sum of the group's own, one chain of multiply-adds per group: the
+          // motor product's m register as one chain of 8 measured slower than two of 4)
+#if defined(__AVX__)
+          for (std::size_t k = way == 4 ? group_part0 : reg_part0; k < trial_parts && part == trial_parts; ++k) {
+            const std::uint32_t d = (flips ^ part_flips[k]) & live_lanes;
+            if ((d == 0 || d == live_lanes) && part_swap[k] == swap) part = k;
+          }
+          if (part == trial_parts) part_swap[trial_parts] = swap;
+#else
           for (std::size_t k = reg_part0; k < trial_parts && part == trial_parts; ++k) {
             const std::uint32_t d = (flips ^ part_flips[k]) & live_lanes;
             if (d == 0 || d == live_lanes) part = k;
           }
+#endif
           if (part == trial_parts) part_flips[trial_parts++] = flips;
-          if (pass < 4) {
-            way_cost += part + 1 == trial_parts && flips != 0 ? 1 : 0;
+          if (pass < trials) {
+            way_cost += part + 1 == trial_parts ? (flips != 0 ? 1 : 0) + (swap ? 1 : 0) : 0;  // its xor, its exchange
             continue;
           }
           // the multiply, and the partial sum that takes its sign flips (none with a coefficient vector)
           packed_column<W> c{};
           c.ra = ra, c.rb = rb, c.masked = masked, c.coef_vec = !unit;
           c.a_same = code_a == identity, c.b_same = code_b == identity;
+#if defined(__AVX__)
+          c.b_bcast = way == 4, c.a_flips = a_flips, c.swap = swap;
+#endif
           for (std::size_t l = 0; l < W; ++l) {
             c.ai[l] = ia[l], c.bi[l] = ib[l];
             c.coef[l] = term[l] >= 0 ? t[term[l]].coef : 0;
@@ -245,12 +414,18 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
             first_of_reg = false;
             for (std::size_t l = 0; l < W; ++l) x.flip[l] = (flips >> l & 1u) != 0;
             x.flip_any = flips != 0;
+#if defined(__AVX__)
+            x.swap = swap, x.live = live_lanes;
+#endif
             p.xors += x.flip_any ? 1 : 0;
-            cost += (x.flip_any ? 1 : 0) + (x.first_of_reg ? 0 : 1);
+            p.shuffles += swap ? 1 : 0;  // the exchange
+            cost += (x.flip_any ? 1 : 0) + (x.first_of_reg ? 0 : 1) + (swap ? 1 : 0);
           }
           c.sub = ((flips ^ part_flips[part]) & live_lanes) != 0;
           c.part = static_cast<std::uint32_t>(part);
           p.shuffles += (new_a ? 1 : 0) + (new_b ? 1 : 0);
+          p.xors += new_x ? 1 : 0;
+          p.broadcasts += new_bcast ? 1 : 0;
           cost += ops + (c.starts ? 0 : 1);
           if (p.columns == Cols) {  // never with Cols = the number of terms
             p.ok = false;
@@ -258,7 +433,7 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
           }
           p.cols[p.columns++] = c;
         }
-        if (pass < 4) {
+        if (pass < trials) {
           pooled = base;
           if (best < 0 || way_cost < best_cost) best = way, best_cost = way_cost, best_multiplies = multiplies;
         }
@@ -275,24 +450,68 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
 // slot to position: the members' order in memory for a named type, so that a register is one
 // load or store of consecutive members). The width: four lanes (16 bytes of float, also where the
 // target has wider registers), or the smallest width of at least 16 bytes that holds the largest
-// of the three if that is fewer, at most the target's lanes (kernel_width); ForceW: this width
-// instead. Four lanes are the halves of a 3D motor (the hand-SIMD form's registers); eight lanes
-// of float measured slower with AVX-512 (bench/lanes.cpp, rows lanes_motor/packed16 and packed32:
-// 3.4 ns against 2.5 per motor product in a loop, 3.7 against 2.8 per call).
+// of the three if that is fewer, at most the target's lanes (kernel_width); for float where the
+// target broadcasts from memory (AVX) also twice that, taken where its plan pays and weighs less
+// (shuffles twice); ForceW: this width alone. Four lanes are the halves of a 3D motor (the
+// hand-SIMD form's registers). Eight lanes with the sign-sorted way measured slower with AVX-512
+// (3.4 ns against 2.5 per motor product in a loop); with way 4's broadcasts and exchanged halves
+// they are the fastest form (bench/lanes.cpp, rows lanes_motor/packed16 and packed32;
+// docs/benchmarks.md).
 template <class T, class L, std::size_t NT, std::size_t NOut, std::size_t NA, std::size_t NB, class APos, class BPos,
           class OPos, std::size_t ForceW = 0>
 struct packed_kernel {
   static constexpr std::size_t largest = NOut > NA ? (NOut > NB ? NOut : NB) : (NA > NB ? NA : NB);
-  static constexpr std::size_t W = ForceW != 0 ? ForceW : kernel_width<T>(largest < 4 ? largest : 4);
   // Planned for at most 64 terms (every product of two named types; a dense product's 256 terms
   // would cost more compile time than its lanes could pay back).
   static constexpr std::size_t max_packed_terms = 64;
   // A direct call, not a lambda: g++ pays a lambda initializer's evaluation about twice (0.04 G
   // instructions for the motor product's plan, docs/compile_time.md). nt = 0: not ok.
+#if defined(__AVX__)
+  static constexpr std::size_t narrow = ForceW != 0 ? ForceW : kernel_width<T>(largest < 4 ? largest : 4);
+  static constexpr std::size_t planned = NT <= max_packed_terms ? NT : 0;
+  static constexpr packed_plan<NT, narrow> lp_narrow = plan_packed<NT, narrow, planned>(
+      L::terms, planned, NOut, NA, NB, OPos::pos.data(), APos::pos.data(), BPos::pos.data());
+  // Twice the lanes where the target has them and broadcasts from memory (float with AVX): one
+  // register for a motor, whose way-4 plan needs two thirds of the multiplies of two registers.
+  static constexpr std::size_t wide_w = ForceW == 0 && packed_broadcast_loads && sizeof(T) == 4 && largest > narrow &&
+                                                2 * narrow * sizeof(T) <= lane_bytes
+                                            ? 2 * narrow
+                                            : 0;
+  // (not planned, nor its planner instantiated, where it cannot be taken: compile time)
+  static constexpr auto plan_wide() {
+    if constexpr (wide_w == 0) {
+      packed_plan<1, 1> none{};
+      none.ok = false;
+      return none;
+    } else {
+      return plan_packed<NT, wide_w, planned, true>(L::terms, planned, NOut, NA, NB, OPos::pos.data(), APos::pos.data(),
+                                              BPos::pos.data());
+    }
+  }
+  static constexpr auto lp_wide = plan_wide();
+  // The per-item rule (per_item_lanes_pay, core/lanes.hpp) for registers of w lanes; lane_cost
+  // counts the shuffles once.
+  template <class P>
+  static constexpr bool pays(const P& p, std::size_t w) {
+    return lane_kernel_scalar<T> && p.ok && per_item_lanes_pay(p.shuffles, p.lane_cost - p.shuffles, p.scalar_cost, w * sizeof(T));
+  }
+  // the wide plan where it pays and weighs less (shuffles twice, as the rule)
+  static constexpr bool wide = wide_w != 0 && pays(lp_wide, wide_w) &&
+                               (!pays(lp_narrow, narrow) || lp_wide.lane_cost + lp_wide.shuffles < lp_narrow.lane_cost + lp_narrow.shuffles);
+  static constexpr std::size_t W = wide ? wide_w : narrow;
+  template <bool Wide, class N, class X>
+  static constexpr const auto& pick(const N& n, const X& x) {
+    if constexpr (Wide)
+      return x;
+    else
+      return n;
+  }
+  static constexpr const packed_plan<NT, W>& lp = pick<wide>(lp_narrow, lp_wide);
+#else
+  static constexpr std::size_t W = ForceW != 0 ? ForceW : kernel_width<T>(largest < 4 ? largest : 4);
   static constexpr packed_plan<NT, W> lp = plan_packed<NT, W, (NT <= max_packed_terms ? NT : 0)>(
       L::terms, NT <= max_packed_terms ? NT : 0, NOut, NA, NB, OPos::pos.data(), APos::pos.data(), BPos::pos.data());
-  // The per-item rule (per_item_lanes_pay, core/lanes.hpp) for registers of W lanes; lane_cost
-  // counts the shuffles once.
+#endif
   static constexpr bool chosen_per_item =
       lane_kernel_scalar<T> && lp.ok &&
       per_item_lanes_pay(lp.shuffles, lp.lane_cost - lp.shuffles, lp.scalar_cost, W * sizeof(T));
@@ -325,7 +544,7 @@ RGA_ALWAYS_INLINE void load_positioned(typename K::V* regs, const P& p, std::ind
 
 // Operand a's (B: b's) shuffle of multiply C.
 template <class K, std::size_t C, bool B, std::size_t... I>
-RGA_ALWAYS_INLINE typename K::V packed_operand(const typename K::V* r, const typename K::V& zero, std::index_sequence<I...>) {
+RGA_ALWAYS_INLINE typename K::V packed_shuffle(const typename K::V* r, const typename K::V& zero, std::index_sequence<I...>) {
   constexpr packed_column<K::W> c = K::lp.cols[C];
   constexpr std::uint32_t reg = B ? c.rb : c.ra;
   if constexpr (B ? c.b_same : c.a_same) {
@@ -346,7 +565,51 @@ RGA_ALWAYS_INLINE typename K::V packed_operand(const typename K::V* r, const typ
   }
 }
 
-// Multiply C into its partial sum.
+#if defined(__AVX__)
+// Multiply C into its partial sum: a's shuffle (its sign flips xored in: the compiler makes each
+// signed shuffle once), times b's shuffle or b's lane broadcast from memory (SlotAtB: b's
+// position to slot; bp: b's scalars).
+template <class K, const auto& SlotAtB, std::size_t C, class BP, std::size_t... I>
+RGA_ALWAYS_INLINE void packed_column_emit(typename K::V* part, const typename K::V* a, const typename K::V* b,
+                                          const BP& bp, const typename K::V& zero, std::index_sequence<I...> lanes) {
+  using V = typename K::V;
+  using M = typename K::M;
+  using T = std::remove_cvref_t<decltype(zero[0])>;
+  using S = std::remove_cvref_t<decltype(M{}[0])>;
+  constexpr packed_column<K::W> c = K::lp.cols[C];
+  V x = packed_shuffle<K, C, false>(a, zero, lanes);
+  if constexpr (c.a_flips != 0) {
+    constexpr S sign_bit = S(std::make_unsigned_t<S>(1) << (8 * sizeof(S) - 1));
+    x = (V)((M)x ^ M{((c.a_flips >> I & 1u) != 0 ? sign_bit : S(0))...});
+  }
+  // a swapped multiply computes its lanes in the other half (coef in lane l ^ W/2)
+  if constexpr (c.coef_vec) x = x * V{T(c.coef[c.swap ? I ^ (K::W / 2) : I])...};
+  V y;
+  if constexpr (c.b_bcast) {
+    constexpr std::uint32_t slot = SlotAtB[c.rb * K::W + static_cast<std::size_t>(c.bi[0])];
+    const T s = slot != no_operand ? T(*operand_ptr(bp, slot)) : T(0);
+    y = V{((void)I, s)...};
+  } else {
+    y = packed_shuffle<K, C, true>(b, zero, lanes);
+  }
+  V prod = x * y;
+  if constexpr (c.masked) prod = (V)((M)prod & M{(c.coef[I] == 0 ? 0 : -1)...});
+  if constexpr (c.starts)
+    part[c.part] = prod;
+  else if constexpr (c.sub)
+    part[c.part] = part[c.part] - prod;
+  else
+    part[c.part] = part[c.part] + prod;
+}
+template <class K, const auto& SlotAtB, class BP, std::size_t... C>
+RGA_ALWAYS_INLINE void packed_columns(typename K::V* part, const typename K::V* a, const typename K::V* b, const BP& bp,
+                                      std::index_sequence<C...>) {
+  const typename K::V zero{};
+  (packed_column_emit<K, SlotAtB, C>(part, a, b, bp, zero, std::make_index_sequence<K::W>{}), ...);
+}
+#else
+// Multiply C into its partial sum (without AVX: no broadcasts from memory and no signed shuffles,
+// way 4 is not planned; the narrower signature: compile time).
 template <class K, std::size_t C, std::size_t... I>
 RGA_ALWAYS_INLINE void packed_column_emit(typename K::V* part, const typename K::V* a, const typename K::V* b,
                                           const typename K::V& zero, std::index_sequence<I...> lanes) {
@@ -354,9 +617,9 @@ RGA_ALWAYS_INLINE void packed_column_emit(typename K::V* part, const typename K:
   using M = typename K::M;
   using T = std::remove_cvref_t<decltype(zero[0])>;
   constexpr packed_column<K::W> c = K::lp.cols[C];
-  V x = packed_operand<K, C, false>(a, zero, lanes);
+  V x = packed_shuffle<K, C, false>(a, zero, lanes);
   if constexpr (c.coef_vec) x = x * V{T(c.coef[I])...};
-  V prod = x * packed_operand<K, C, true>(b, zero, lanes);
+  V prod = x * packed_shuffle<K, C, true>(b, zero, lanes);
   if constexpr (c.masked) prod = (V)((M)prod & M{(c.coef[I] == 0 ? 0 : -1)...});
   if constexpr (c.starts)
     part[c.part] = prod;
@@ -371,6 +634,7 @@ RGA_ALWAYS_INLINE void packed_columns(typename K::V* part, const typename K::V* 
   const typename K::V zero{};
   (packed_column_emit<K, C>(part, a, b, zero, std::make_index_sequence<K::W>{}), ...);
 }
+#endif
 
 // Partial sum P into its result register: its sign flips (an xor), then the add.
 template <class K, std::size_t P, std::size_t... I>
@@ -381,6 +645,12 @@ RGA_ALWAYS_INLINE void combine_part(typename K::V* acc, const typename K::V* par
   constexpr packed_part<K::W> x = K::lp.part[P];
   constexpr S sign_bit = S(std::make_unsigned_t<S>(1) << (8 * sizeof(S) - 1));
   V v = part[P];
+  if constexpr (x.swap) {
+    // the halves exchanged, +0 where the sum has no term (the lanes of the half it was computed in)
+    constexpr bool live[] = {(x.live >> I & 1u) != 0 ...};
+    const V z{};
+    v = __builtin_shufflevector(v, z, (live[I] ? static_cast<int>(I ^ (K::W / 2)) : static_cast<int>(K::W + I))...);
+  }
   if constexpr (x.flip_any) v = (V)((M)v ^ M{(x.flip[I] ? sign_bit : S(0))...});
   if constexpr (x.first_of_reg)
     acc[x.reg] = v;
@@ -406,7 +676,11 @@ RGA_ALWAYS_INLINE void packed_emit(void* dst, const A& a, const B& b) {
   V ra[K::a_regs], rb[K::b_regs], acc[K::out_regs], part[K::lp.parts];
   load_positioned<K, K::template slot_at<APos, NA>>(ra, a, std::make_index_sequence<K::a_regs>{});
   load_positioned<K, K::template slot_at<BPos, NB>>(rb, b, std::make_index_sequence<K::b_regs>{});
+#if defined(__AVX__)
+  packed_columns<K, K::template slot_at<BPos, NB>>(part, ra, rb, b, std::make_index_sequence<K::lp.columns>{});
+#else
   packed_columns<K>(part, ra, rb, std::make_index_sequence<K::lp.columns>{});
+#endif
   combine_parts<K>(acc, part, std::make_index_sequence<K::lp.parts>{});
   if constexpr (K::out_regs == 2 && 2 * sizeof(V) <= lane_bytes) {
     // two registers narrower than the target's: joined into one (one insert) and stored at once,
@@ -439,7 +713,9 @@ constexpr void packed_eval(T* out, const A& a, const B& b) {
     for (std::size_t l = 0; l < W; ++l) {
       T v = T(0);  // a masked lane (or a dead one, never stored)
       if (c.coef[l] != 0) {
-        T x = ra[c.ra * W + static_cast<std::size_t>(c.ai[l])];
+        const std::size_t la = c.swap ? l ^ (W / 2) : l;  // a swapped multiply: the other half's lane
+        T x = ra[c.ra * W + static_cast<std::size_t>(c.ai[la])];
+        if ((c.a_flips >> la & 1u) != 0) x = -x;  // exact, as the xor
         if (c.coef_vec) x = T(x * T(c.coef[l]));
         v = T(x * rb[c.rb * W + static_cast<std::size_t>(c.bi[l])]);
       }
