@@ -25,10 +25,23 @@ struct Vec4 {
   float x, y, z, w;
 };
 
+// Past the macros' direct forms of up to 8 members (reflect/describe.hpp chains them by 8): every
+// blade of rigid3, in an order of its own, and an adapted struct of 12.
+template <class T = double>
+struct dense {
+  RGA_COMPONENTS(dense, rga::rigid3, T, (a, e1234), (b, 1), (c, e1), (d, e2), (e, e3), (f, e4), (g, e41), (h, e42),
+                 (i, e43), (j, e23), (k, e31), (l, e12), (m, e423), (n, e431), (o, e412), (p, e321))
+};
+struct Twelve {
+  float c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11;
+};
+
 }  // namespace static_reflect
 
 RGA_RESULT_TYPE(rga::rigid3, static_reflect::rotor)
 RGA_ADAPT(static_reflect::Vec4, rga::rigid3, (x, e1), (y, e2), (z, e3), (w, e4))
+RGA_ADAPT(static_reflect::Twelve, rga::rigid3, (c0, e41), (c1, e42), (c2, e43), (c3, e23), (c4, e31), (c5, e12), (c6, e1),
+          (c7, e2), (c8, e3), (c9, e4), (c10, e1234), (c11, 1))
 
 namespace static_reflect {
 
@@ -64,6 +77,22 @@ static_assert(named_description<motor<double>>::blades ==
 static_assert(named_description<Vec4>::names == std::array<name_view, 4>{"x", "y", "z", "w"});
 static_assert(named_description<rotor<float>>::blades == std::array<name_view, 4>{"e41", "e42", "e43", "e1234"});
 static_assert(named_description<motor<double>>::names != std::array<name_view, 8>{"vx", "vy", "vz", "vw", "mx", "my", "mz", "m"});
+static_assert(named_description<dense<>>::names == std::array<name_view, 16>{"a", "b", "c", "d", "e", "f", "g", "h", "i",
+                                                                             "j", "k", "l", "m", "n", "o", "p"});
+static_assert(named_description<dense<>>::blades ==
+              std::array<name_view, 16>{"e1234", "1", "e1", "e2", "e3", "e4", "e41", "e42", "e43", "e23", "e31", "e12",
+                                        "e423", "e431", "e412", "e321"});
+static_assert(named_description<Twelve>::names ==
+              std::array<name_view, 12>{"c0", "c1", "c2", "c3", "c4", "c5", "c6", "c7", "c8", "c9", "c10", "c11"});
+static_assert(named_description<Twelve>::blades == std::array<name_view, 12>{"e41", "e42", "e43", "e23", "e31", "e12",
+                                                                             "e1", "e2", "e3", "e4", "e1234", "1"});
+static_assert(shape_of<dense<int>> == full_shape<rigid3> && shape_of<Twelve> == (full_shape<rigid3> & ~shape_of<plane<float>>));
+// the component constructor takes the members in declaration order
+static_assert(dense<int>{1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16}.a == 1 &&
+              dense<int>{1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16}.i == 9 &&
+              dense<int>{1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16}.p == 16);
+static_assert(multivector<int>(dense<int>{1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16})[15] == 1 &&
+              multivector<int>(dense<int>{1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16})[14] == 16);
 
 // ---- names -------------------------------------------------------------------------------------
 static_assert(std::is_same_v<decltype(blade_name<rigid3>(5)), name_view>);

@@ -277,12 +277,13 @@ RGA_END_NAMESPACE
 // The macros below apply a macro to each (member, blade) pair with a fixed-arity chain (up to 64
 // members: every blade of a 6-dimensional algebra), not with Boost.Preprocessor's generic
 // sequence loops: the named types of rga.hpp were a third of its preprocessing time with those.
+// Up to 8 elements the loop is written out (M(d, e1) sep() ... M(d, e8)), past 8 it takes 8 at a
+// time, and a description counts its members once (RGA_DETAIL_FOR_EACH_N): the recursion by one
+// element re-collected the remaining arguments at every step, and the count ran in each of a
+// description's six loops (rigid3's six named types: 0.007 G g++ instructions, docs/compile_time.md).
 #define RGA_DETAIL_CAT_(a, b) a##b
 #define RGA_DETAIL_CAT(a, b) RGA_DETAIL_CAT_(a, b)
-#define RGA_DETAIL_STR_(x) #x
-#define RGA_DETAIL_STR(x) RGA_DETAIL_STR_(x)
 #define RGA_DETAIL_FIRST(a, b) a
-#define RGA_DETAIL_SECOND(a, b) b
 #define RGA_DETAIL_COMMA() ,
 #define RGA_DETAIL_NOTHING()
 
@@ -291,97 +292,161 @@ RGA_END_NAMESPACE
 // RGA_DETAIL_FOR_EACH(M, d, sep, e1, ..., en): M(d, e1) sep() M(d, e2) sep() ... M(d, en)
 #define RGA_DETAIL_FOR_EACH(M, d, sep, ...) \
   RGA_DETAIL_CAT(RGA_DETAIL_FOR_EACH_, RGA_DETAIL_COUNT(__VA_ARGS__))(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_1(M, d, sep, e) M(d, e)
-#define RGA_DETAIL_FOR_EACH_2(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_1(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_3(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_2(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_4(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_3(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_5(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_4(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_6(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_5(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_7(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_6(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_8(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_7(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_9(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_8(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_10(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_9(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_11(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_10(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_12(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_11(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_13(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_12(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_14(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_13(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_15(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_14(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_16(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_15(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_17(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_16(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_18(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_17(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_19(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_18(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_20(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_19(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_21(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_20(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_22(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_21(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_23(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_22(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_24(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_23(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_25(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_24(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_26(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_25(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_27(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_26(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_28(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_27(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_29(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_28(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_30(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_29(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_31(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_30(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_32(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_31(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_33(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_32(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_34(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_33(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_35(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_34(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_36(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_35(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_37(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_36(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_38(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_37(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_39(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_38(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_40(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_39(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_41(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_40(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_42(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_41(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_43(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_42(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_44(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_43(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_45(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_44(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_46(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_45(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_47(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_46(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_48(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_47(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_49(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_48(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_50(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_49(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_51(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_50(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_52(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_51(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_53(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_52(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_54(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_53(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_55(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_54(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_56(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_55(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_57(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_56(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_58(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_57(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_59(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_58(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_60(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_59(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_61(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_60(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_62(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_61(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_63(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_62(M, d, sep, __VA_ARGS__)
-#define RGA_DETAIL_FOR_EACH_64(M, d, sep, e, ...) M(d, e) sep() RGA_DETAIL_FOR_EACH_63(M, d, sep, __VA_ARGS__)
+// The same with the count N of the elements given (counted once per description, not per loop).
+#define RGA_DETAIL_FOR_EACH_N(N, M, d, sep, ...) RGA_DETAIL_CAT_(RGA_DETAIL_FOR_EACH_, N)(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_1(M, d, sep, e1) M(d, e1)
+#define RGA_DETAIL_FOR_EACH_2(M, d, sep, e1, e2) M(d, e1) sep() M(d, e2)
+#define RGA_DETAIL_FOR_EACH_3(M, d, sep, e1, e2, e3) M(d, e1) sep() M(d, e2) sep() M(d, e3)
+#define RGA_DETAIL_FOR_EACH_4(M, d, sep, e1, e2, e3, e4) M(d, e1) sep() M(d, e2) sep() M(d, e3) sep() M(d, e4)
+#define RGA_DETAIL_FOR_EACH_5(M, d, sep, e1, e2, e3, e4, e5) M(d, e1) sep() M(d, e2) sep() M(d, e3) sep() M(d, e4) sep() M(d, e5)
+#define RGA_DETAIL_FOR_EACH_6(M, d, sep, e1, e2, e3, e4, e5, e6) M(d, e1) sep() M(d, e2) sep() M(d, e3) sep() M(d, e4) sep() M(d, e5) sep() M(d, e6)
+#define RGA_DETAIL_FOR_EACH_7(M, d, sep, e1, e2, e3, e4, e5, e6, e7) M(d, e1) sep() M(d, e2) sep() M(d, e3) sep() M(d, e4) sep() M(d, e5) sep() M(d, e6) sep() M(d, e7)
+#define RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) M(d, e1) sep() M(d, e2) sep() M(d, e3) sep() M(d, e4) sep() M(d, e5) sep() M(d, e6) sep() M(d, e7) sep() M(d, e8)
+#define RGA_DETAIL_FOR_EACH_9(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_1(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_10(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_2(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_11(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_3(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_12(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_4(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_13(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_5(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_14(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_6(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_15(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_7(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_16(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_8(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_17(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_9(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_18(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_10(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_19(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_11(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_20(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_12(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_21(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_13(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_22(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_14(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_23(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_15(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_24(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_16(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_25(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_17(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_26(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_18(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_27(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_19(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_28(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_20(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_29(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_21(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_30(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_22(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_31(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_23(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_32(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_24(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_33(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_25(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_34(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_26(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_35(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_27(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_36(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_28(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_37(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_29(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_38(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_30(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_39(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_31(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_40(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_32(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_41(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_33(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_42(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_34(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_43(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_35(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_44(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_36(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_45(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_37(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_46(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_38(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_47(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_39(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_48(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_40(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_49(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_41(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_50(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_42(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_51(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_43(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_52(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_44(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_53(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_45(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_54(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_46(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_55(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_47(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_56(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_48(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_57(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_49(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_58(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_50(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_59(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_51(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_60(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_52(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_61(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_53(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_62(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_54(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_63(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_55(M, d, sep, __VA_ARGS__)
+#define RGA_DETAIL_FOR_EACH_64(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8, ...) \
+  RGA_DETAIL_FOR_EACH_8(M, d, sep, e1, e2, e3, e4, e5, e6, e7, e8) sep() RGA_DETAIL_FOR_EACH_56(M, d, sep, __VA_ARGS__)
 
 #define RGA_DETAIL_MEMBER(T, elem) T RGA_DETAIL_FIRST elem{};
-#define RGA_DETAIL_NAME(data, elem) RGA_DETAIL_STR(RGA_DETAIL_FIRST elem)
-#define RGA_DETAIL_BLADE(data, elem) RGA_DETAIL_STR(RGA_DETAIL_SECOND elem)
+// (Each applies a two-parameter macro to the pair itself, `M_ (x, e1)`: one expansion fewer per
+// member than stringizing or pasting the result of RGA_DETAIL_FIRST elem.)
+#define RGA_DETAIL_NAME(data, elem) RGA_DETAIL_NAME_ elem
+#define RGA_DETAIL_NAME_(member, blade) #member
+#define RGA_DETAIL_BLADE(data, elem) RGA_DETAIL_BLADE_ elem
+#define RGA_DETAIL_BLADE_(member, blade) #blade
 #define RGA_DETAIL_POINTER(Self, elem) &Self::RGA_DETAIL_FIRST elem
-#define RGA_DETAIL_PARAM(T, elem) T RGA_DETAIL_CAT(RGA_DETAIL_FIRST elem, _arg)
-#define RGA_DETAIL_INIT(data, elem) RGA_DETAIL_FIRST elem(RGA_DETAIL_CAT(RGA_DETAIL_FIRST elem, _arg))
+#define RGA_DETAIL_PARAM(T, elem) T RGA_DETAIL_ARG_ elem
+#define RGA_DETAIL_ARG_(member, blade) member##_arg
+#define RGA_DETAIL_INIT(data, elem) RGA_DETAIL_INIT_ elem
+#define RGA_DETAIL_INIT_(member, blade) member(member##_arg)
 
-#define RGA_DETAIL_DESCRIPTION(Self, Alg, T, ...)                                                             \
+#define RGA_DETAIL_DESCRIPTION(N, Self, Alg, T, ...)                                                          \
   using algebra_type = Alg;                                                                                   \
   using scalar_type = T;                                                                                      \
-  static constexpr std::array<::rga::name_view, RGA_DETAIL_COUNT(__VA_ARGS__)> names{                         \
-      RGA_DETAIL_FOR_EACH(RGA_DETAIL_NAME, ~, RGA_DETAIL_COMMA, __VA_ARGS__)};                                \
-  static constexpr std::array<::rga::name_view, RGA_DETAIL_COUNT(__VA_ARGS__)> blades{                        \
-      RGA_DETAIL_FOR_EACH(RGA_DETAIL_BLADE, ~, RGA_DETAIL_COMMA, __VA_ARGS__)};                               \
-  static constexpr std::array<scalar_type Self::*, RGA_DETAIL_COUNT(__VA_ARGS__)> members() {                  \
-    return {RGA_DETAIL_FOR_EACH(RGA_DETAIL_POINTER, Self, RGA_DETAIL_COMMA, __VA_ARGS__)};                    \
+  static constexpr std::array<::rga::name_view, N> names{                                                     \
+      RGA_DETAIL_FOR_EACH_N(N, RGA_DETAIL_NAME, ~, RGA_DETAIL_COMMA, __VA_ARGS__)};                           \
+  static constexpr std::array<::rga::name_view, N> blades{                                                    \
+      RGA_DETAIL_FOR_EACH_N(N, RGA_DETAIL_BLADE, ~, RGA_DETAIL_COMMA, __VA_ARGS__)};                          \
+  static constexpr std::array<scalar_type Self::*, N> members() {                                             \
+    return {RGA_DETAIL_FOR_EACH_N(N, RGA_DETAIL_POINTER, Self, RGA_DETAIL_COMMA, __VA_ARGS__)};               \
   }
 
-#define RGA_DETAIL_COMPONENTS(Self, Alg, T, ...)                                                             \
-  RGA_DETAIL_FOR_EACH(RGA_DETAIL_MEMBER, T, RGA_DETAIL_NOTHING, __VA_ARGS__)                                  \
+#define RGA_DETAIL_COMPONENTS(N, Self, Alg, T, ...)                                                           \
+  RGA_DETAIL_FOR_EACH_N(N, RGA_DETAIL_MEMBER, T, RGA_DETAIL_NOTHING, __VA_ARGS__)                             \
   struct rga_description {                                                                                    \
-    RGA_DETAIL_DESCRIPTION(Self, Alg, T, __VA_ARGS__)                                                         \
+    RGA_DETAIL_DESCRIPTION(N, Self, Alg, T, __VA_ARGS__)                                                      \
   };                                                                                                          \
   constexpr Self() = default;                                                                                 \
-  constexpr Self(RGA_DETAIL_FOR_EACH(RGA_DETAIL_PARAM, T, RGA_DETAIL_COMMA, __VA_ARGS__))                     \
-      : RGA_DETAIL_FOR_EACH(RGA_DETAIL_INIT, ~, RGA_DETAIL_COMMA, __VA_ARGS__) {}                             \
+  constexpr Self(RGA_DETAIL_FOR_EACH_N(N, RGA_DETAIL_PARAM, T, RGA_DETAIL_COMMA, __VA_ARGS__))                \
+      : RGA_DETAIL_FOR_EACH_N(N, RGA_DETAIL_INIT, ~, RGA_DETAIL_COMMA, __VA_ARGS__) {}                        \
   template <::rga::operand RgaValue>                                                                          \
     requires(!std::is_same_v<std::remove_cvref_t<RgaValue>, Self>)                                            \
   constexpr Self(const RgaValue& rga_value) {                                                                 \
@@ -391,7 +456,8 @@ RGA_END_NAMESPACE
 // Inside a struct body: declares the members (zero-initialized), their blades, a constructor
 // from the components in declaration order and an implicit conversion from any value whose
 // blades the type holds.
-#define RGA_COMPONENTS(Self, Alg, T, ...) RGA_DETAIL_COMPONENTS(Self, Alg, T, __VA_ARGS__)
+#define RGA_COMPONENTS(Self, Alg, T, ...) RGA_DETAIL_COMPONENTS_(RGA_DETAIL_COUNT(__VA_ARGS__), Self, Alg, T, __VA_ARGS__)
+#define RGA_DETAIL_COMPONENTS_(N, ...) RGA_DETAIL_COMPONENTS(N, __VA_ARGS__)
 
 #define RGA_DETAIL_ACCESSOR(data, elem) [](auto& rga_s) -> auto& { return rga_s.RGA_DETAIL_FIRST elem; }
 #define RGA_DETAIL_FIRST_SCALAR(Type, first) std::remove_cvref_t<decltype(std::declval<Type&>().RGA_DETAIL_FIRST first)>
