@@ -323,40 +323,37 @@ RGA_ALWAYS_INLINE void load_positioned(typename K::V* regs, const P& p, std::ind
   ((regs[R] = positioned_register<K, SlotAt, R>(p, std::make_index_sequence<K::W>{})), ...);
 }
 
-// Operand a's (B: b's) shuffle of multiply C.
-template <class K, std::size_t C, bool B, std::size_t... I>
-RGA_ALWAYS_INLINE typename K::V packed_operand(const typename K::V* r, const typename K::V& zero, std::index_sequence<I...>) {
-  constexpr packed_column<K::W> c = K::lp.cols[C];
-  constexpr std::uint32_t reg = B ? c.rb : c.ra;
-  if constexpr (B ? c.b_same : c.a_same) {
-    return r[reg];
-  } else {
-    constexpr int idx[] = {(B ? c.bi[I] : c.ai[I])...};
-    if constexpr (one_source_of_wide_doubles<K>(true, idx)) {
-      typename K::V y = r[reg];
-      keep_register(y);  // a second source the compiler cannot see is the first (see lanes.hpp)
-      typename K::V x = __builtin_shufflevector(r[reg], y, (idx[I] + (I % 2 == 1 ? static_cast<int>(K::W) : 0))...);
-      keep_shuffle(x);
-      return x;
-    } else {
-      typename K::V x = __builtin_shufflevector(r[reg], zero, idx[I]...);
-      keep_shuffle(x);
-      return x;
-    }
+// Operand register r (a's of multiply c: idx = c.ai, or b's) through its shuffle, the identity read
+// as it is. Written out in packed_column_emit's body, not as a function per multiply and operand:
+// each function the kernel instantiates is gimplified, inlined and optimized away (24 of them in
+// the motor product, docs/compile_time.md).
+#define RGA_DETAIL_PACKED_OPERAND(x, r, reg, same, idx)                                                         \
+  typename K::V x;                                                                                            \
+  if constexpr (same) {                                                                                       \
+    x = r[reg];                                                                                               \
+  } else if constexpr (one_source_of_wide_doubles<K>(true, idx)) {                                            \
+    typename K::V y = r[reg];                                                                                 \
+    keep_register(y); /* a second source the compiler cannot see is the first (see lanes.hpp) */              \
+    x = __builtin_shufflevector(r[reg], y, (idx[I] + (I % 2 == 1 ? static_cast<int>(K::W) : 0))...);          \
+    keep_shuffle(x);                                                                                          \
+  } else {                                                                                                    \
+    x = __builtin_shufflevector(r[reg], zero, idx[I]...);                                                     \
+    keep_shuffle(x);                                                                                          \
   }
-}
 
 // Multiply C into its partial sum.
 template <class K, std::size_t C, std::size_t... I>
 RGA_ALWAYS_INLINE void packed_column_emit(typename K::V* part, const typename K::V* a, const typename K::V* b,
-                                          const typename K::V& zero, std::index_sequence<I...> lanes) {
+                                          const typename K::V& zero, std::index_sequence<I...>) {
   using V = typename K::V;
   using M = typename K::M;
   using T = std::remove_cvref_t<decltype(zero[0])>;
   constexpr packed_column<K::W> c = K::lp.cols[C];
-  V x = packed_operand<K, C, false>(a, zero, lanes);
+  constexpr int ia[] = {c.ai[I]...}, ib[] = {c.bi[I]...};
+  RGA_DETAIL_PACKED_OPERAND(x, a, c.ra, c.a_same, ia)
+  RGA_DETAIL_PACKED_OPERAND(xb, b, c.rb, c.b_same, ib)
   if constexpr (c.coef_vec) x = x * V{T(c.coef[I])...};
-  V prod = x * packed_operand<K, C, true>(b, zero, lanes);
+  V prod = x * xb;
   if constexpr (c.masked) prod = (V)((M)prod & M{(c.coef[I] == 0 ? 0 : -1)...});
   if constexpr (c.starts)
     part[c.part] = prod;
@@ -365,6 +362,7 @@ RGA_ALWAYS_INLINE void packed_column_emit(typename K::V* part, const typename K:
   else
     part[c.part] = part[c.part] + prod;
 }
+#undef RGA_DETAIL_PACKED_OPERAND
 template <class K, std::size_t... C>
 RGA_ALWAYS_INLINE void packed_columns(typename K::V* part, const typename K::V* a, const typename K::V* b,
                                       std::index_sequence<C...>) {
