@@ -83,6 +83,15 @@ template <class Alg>
   return s;
 }
 
+// name_view, named through the scalar T, so that in a named type template the description's
+// names and blades are dependent: their initializers are checked where a type is instantiated and
+// its names read, not once more where the template is defined (0.01 G g++ instructions for
+// rigid3's six types, docs/compile_time.md). RGA_COMPONENTS only.
+template <class T>
+struct name_view_for {
+  using type = name_view;
+};
+
 template <char... Name>
 struct unknown_blade_name_in_named_type {
   static constexpr bool value = false;
@@ -431,9 +440,9 @@ RGA_END_NAMESPACE
 #define RGA_DETAIL_DESCRIPTION(N, Self, Alg, T, ...)                                                          \
   using algebra_type = Alg;                                                                                   \
   using scalar_type = T;                                                                                      \
-  static constexpr std::array<::rga::name_view, N> names{                                                     \
+  static constexpr std::array<typename ::rga::detail::name_view_for<T>::type, N> names{ \
       RGA_DETAIL_FOR_EACH_N(N, RGA_DETAIL_NAME, ~, RGA_DETAIL_COMMA, __VA_ARGS__)};                           \
-  static constexpr std::array<::rga::name_view, N> blades{                                                    \
+  static constexpr std::array<typename ::rga::detail::name_view_for<T>::type, N> blades{ \
       RGA_DETAIL_FOR_EACH_N(N, RGA_DETAIL_BLADE, ~, RGA_DETAIL_COMMA, __VA_ARGS__)};                          \
   static constexpr std::array<scalar_type Self::*, N> members() {                                             \
     return {RGA_DETAIL_FOR_EACH_N(N, RGA_DETAIL_POINTER, Self, RGA_DETAIL_COMMA, __VA_ARGS__)};               \
