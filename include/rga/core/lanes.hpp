@@ -19,12 +19,13 @@ namespace detail::lanes {
 // pay when their operations, shuffles counted twice (x86 cores have half as many shuffle ports as
 // floating-point ones), are fewer than the scalar form's, and with lanes wider than 16 bytes at
 // most half as many: there compilers vectorize a loop of scalar kernels across items
-// (bench/lanes.cpp, -O3 -march=native: the motor product 1.66 ns scalar, 2.97 packed in 32-byte
-// lanes; the plane transform 2.2 times its formula), while with SSE2 alone they do not (-O2: the
-// motor product 9.3 ns scalar, 3.4 packed). Bytes: the kernel's registers, where it is not the
-// target's widest: a kernel of 16-byte registers takes the first rule on every target (the packed
-// products: with AVX-512 the motor product 2.8 ns per call packed against 5.8 scalar, though 2.5
-// against 1.7 in a plain loop that the compiler vectorizes across items).
+// (bench/lanes.cpp, -O3 -march=native: the plane transform on lanes 2.2 times its formula; a first
+// 32-byte motor product 2.97 ns against the scalar kernel's 1.66, while the plan with b's members
+// broadcast from memory, 16 vector operations, runs at 0.6 times the formula), while with SSE2
+// alone they do not (-O2: the motor product 9.3 ns scalar, 3.4 packed). Bytes: the kernel's
+// registers, where it is not the target's widest: a kernel of 16-byte registers takes the first
+// rule on every target (a 4-lane motor product with AVX-512: 2.8 ns per call against 5.8 scalar,
+// though 2.5 against 1.7 in a plain loop that the compiler vectorizes across items).
 [[nodiscard]] constexpr bool per_item_lanes_pay(std::size_t shuffles, std::size_t others, std::size_t scalar_ops,
                                                 std::size_t bytes = RGA_LANE_BYTES) {
   const std::size_t weighted = 2 * shuffles + others;
