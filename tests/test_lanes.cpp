@@ -304,6 +304,12 @@ TEST_CASE("rga::sandwich on lanes equals the scalar fused kernel", "[lanes][sand
   // the plane on every target (with SSE2 since its two-source shuffles are counted as the one or
   // two shufps they are: 83 weighted operations against the fused kernel's 95)
   STATIC_REQUIRE(detail::sandwich_runs_lanes<motor<float>, plane<float>>());
+  // 8-float operands on every target: the motor on a motor (53 shuffles + 128 others with SSE2
+  // against the fused kernel's 208), on a flector (41 + 114 against 168), the flector on a motor
+  // (68 + 126 against 208)
+  STATIC_REQUIRE(detail::sandwich_runs_lanes<motor<float>, motor<float>>());
+  STATIC_REQUIRE(detail::sandwich_runs_lanes<motor<float>, flector<float>>());
+  STATIC_REQUIRE(detail::sandwich_runs_lanes<flector<float>, motor<float>>());
   STATIC_REQUIRE((detail::lanes::lane_bytes != 16 || !detail::sandwich_runs_lanes<motor<float>, line<float>>()));
   STATIC_REQUIRE((detail::lanes::lane_bytes == 16 || detail::sandwich_runs_lanes<motor<float>, line<float>>()));
   STATIC_REQUIRE(detail::sandwich_form_of<flector<float>, plane<float>>() == detail::sandwich_form::by_count);
