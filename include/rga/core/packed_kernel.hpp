@@ -560,6 +560,17 @@ RGA_ALWAYS_INLINE void load_positioned(typename K::V* regs, const P& p, std::ind
     keep_shuffle(x);                                                                                          \
   }
 
+// The product of multiply c into its partial sum: a lane without a term masked to +0, then
+// started, subtracted or added (both emitters below).
+#define RGA_DETAIL_PACKED_ACCUMULATE(prod)                                                                      \
+  if constexpr (c.masked) prod = (V)((M)prod & M{(c.coef[I] == 0 ? 0 : -1)...});                              \
+  if constexpr (c.starts)                                                                                     \
+    part[c.part] = prod;                                                                                      \
+  else if constexpr (c.sub)                                                                                   \
+    part[c.part] = part[c.part] - prod;                                                                       \
+  else                                                                                                        \
+    part[c.part] = part[c.part] + prod;
+
 #if defined(__AVX__)
 // Multiply C into its partial sum: a's shuffle (its sign flips xored in: the compiler makes each
 // signed shuffle once), times b's shuffle or b's lane broadcast from memory (SlotAtB: b's
@@ -590,13 +601,7 @@ RGA_ALWAYS_INLINE void packed_column_emit(typename K::V* part, const typename K:
     bv = xb;
   }
   V prod = x * bv;
-  if constexpr (c.masked) prod = (V)((M)prod & M{(c.coef[I] == 0 ? 0 : -1)...});
-  if constexpr (c.starts)
-    part[c.part] = prod;
-  else if constexpr (c.sub)
-    part[c.part] = part[c.part] - prod;
-  else
-    part[c.part] = part[c.part] + prod;
+  RGA_DETAIL_PACKED_ACCUMULATE(prod)
 }
 template <class K, const auto& SlotAtB, class BP, std::size_t... C>
 RGA_ALWAYS_INLINE void packed_columns(typename K::V* part, const typename K::V* a, const typename K::V* b, const BP& bp,
@@ -619,13 +624,7 @@ RGA_ALWAYS_INLINE void packed_column_emit(typename K::V* part, const typename K:
   RGA_DETAIL_PACKED_OPERAND(xb, b, c.rb, c.b_same, ib)
   if constexpr (c.coef_vec) x = x * V{T(c.coef[I])...};
   V prod = x * xb;
-  if constexpr (c.masked) prod = (V)((M)prod & M{(c.coef[I] == 0 ? 0 : -1)...});
-  if constexpr (c.starts)
-    part[c.part] = prod;
-  else if constexpr (c.sub)
-    part[c.part] = part[c.part] - prod;
-  else
-    part[c.part] = part[c.part] + prod;
+  RGA_DETAIL_PACKED_ACCUMULATE(prod)
 }
 template <class K, std::size_t... C>
 RGA_ALWAYS_INLINE void packed_columns(typename K::V* part, const typename K::V* a, const typename K::V* b,
@@ -635,6 +634,7 @@ RGA_ALWAYS_INLINE void packed_columns(typename K::V* part, const typename K::V* 
 }
 #endif
 #undef RGA_DETAIL_PACKED_OPERAND
+#undef RGA_DETAIL_PACKED_ACCUMULATE
 
 // Partial sum P into its result register: its sign flips (an xor), then the add.
 template <class K, std::size_t P, std::size_t... I>

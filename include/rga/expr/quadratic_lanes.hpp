@@ -188,7 +188,6 @@ inline constexpr bool sse_shuffles = false;
 template <std::size_t Cols>
 constexpr bool choose_shuffle(quad_plan<Cols>& p, std::size_t k, bool b, bool symmetric, std::uint32_t r0,
                               std::uint32_t r1, int* idx, const bool* live, std::size_t W) {
-  (void)r1;
   const int set = symmetric ? 0 : b ? 1 : 0;
   const int w = static_cast<int>(W);
   quad_column& c = p.cols[k];
