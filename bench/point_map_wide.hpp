@@ -116,6 +116,36 @@ RGA_ALWAYS_INLINE rga::point<float> point8_memory(const rga::motor<float>& q, co
   return out;
 }
 
+// The map's columns from s = [y, −y] (16 lanes): [c0 c2 c1 t] = Σ_k q_k · (signed members of s),
+// lane 15 the 1 of t's w.
+RGA_ALWAYS_INLINE v16 map16_from(const rga::motor<float>& q, const v16& s) {
+  const v16 bx = splat_member<v16>(q.vx), by = splat_member<v16>(q.vy), bz = splat_member<v16>(q.vz), bw = splat_member<v16>(q.vw);
+  return v16(v16(bx * perm<v16, WM_C0X, WM_C2X, WM_C1X, WM_TX>(s, s) + by * perm<v16, WM_C0Y, WM_C2Y, WM_C1Y, WM_TY>(s, s)) +
+             v16(bz * perm<v16, WM_C0Z, WM_C2Z, WM_C1Z, WM_TZ>(s, s) + bw * perm<v16, WM_C0W, WM_C2W, WM_C1W, WM_TW>(s, s))) +
+         v16{-0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, 1.0f};
+}
+
+// The item stage on 16 lanes: k ⊙ [x x x x z z z z y y y y w w w w] (one permute of the point
+// duplicated to x16), the 256-bit halves added, then the 128-bit halves.
+RGA_ALWAYS_INLINE rga::point<float> item16(const v16& k, const v16& x16) {
+  const v16 u = k * perm<v16, 0, 0, 0, 0, 2, 2, 2, 2, 1, 1, 1, 1, 3, 3, 3, 3>(x16, x16);
+  const v8 h = v8(__builtin_shufflevector(u, u, 0, 1, 2, 3, 4, 5, 6, 7)) + v8(__builtin_shufflevector(u, u, 8, 9, 10, 11, 12, 13, 14, 15));
+  const v4 r = lo(h) + hi(h);
+  rga::point<float> out;
+  store_lanes(out, r);
+  return out;
+}
+// The item stage from memory: the map's columns taken out (three extracts), then 4 broadcast
+// loads of the point, 4 multiplies, 3 adds.
+RGA_ALWAYS_INLINE rga::point<float> item16_memory(const v16& k, const rga::point<float>& p) {
+  const v4 c0 = __builtin_shufflevector(k, k, 0, 1, 2, 3), c2 = __builtin_shufflevector(k, k, 4, 5, 6, 7),
+           c1 = __builtin_shufflevector(k, k, 8, 9, 10, 11), t = __builtin_shufflevector(k, k, 12, 13, 14, 15);
+  const v4 r = v4(c0 * splat<v4>(p.x) + c1 * splat<v4>(p.y)) + v4(c2 * splat<v4>(p.z) + t * splat<v4>(p.w));
+  rga::point<float> out;
+  store_lanes(out, r);
+  return out;
+}
+
 // 16 lanes: [c0 c2 c1 t] in one register from one source [y, −y], then [c0 c2 c1 t] ⊙ [x z y w]
 // (one permute of the point), the 256-bit halves added, then the 128-bit halves.
 // [c0 c2 c1 t] in one register of 16 lanes, from one source [y, −y].
@@ -124,22 +154,14 @@ RGA_ALWAYS_INLINE v16 point_map16(const rga::motor<float>& q) {
   const v8 m = load_lanes<v8>(q);
   const v16 s = v16(__builtin_shufflevector(m, m, 0, 1, 2, 3, 4, 5, 6, 7, 0, 1, 2, 3, 4, 5, 6, 7)) *
                 v16{1, 1, 1, 1, 2, 2, 2, 0, -1, -1, -1, -1, -2, -2, -2, -2};
-  const v16 bx = splat_member<v16>(q.vx), by = splat_member<v16>(q.vy), bz = splat_member<v16>(q.vz), bw = splat_member<v16>(q.vw);
-  return v16(v16(bx * perm<v16, WM_C0X, WM_C2X, WM_C1X, WM_TX>(s, s) + by * perm<v16, WM_C0Y, WM_C2Y, WM_C1Y, WM_TY>(s, s)) +
-                    v16(bz * perm<v16, WM_C0Z, WM_C2Z, WM_C1Z, WM_TZ>(s, s) + bw * perm<v16, WM_C0W, WM_C2W, WM_C1W, WM_TW>(s, s))) +
-                v16{-0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, 1.0f};
+  return map16_from(q, s);
 }
 RGA_ALWAYS_INLINE rga::point<float> point16(const rga::motor<float>& q, const rga::point<float>& p) {
   const v16 k = point_map16(q);
   const v4 x = load_lanes<v4>(p);
   const v8 x8 = __builtin_shufflevector(x, x, 0, 1, 2, 3, 0, 1, 2, 3);  // two steps: one step from 4 lanes to 16
   const v16 x16 = __builtin_shufflevector(x8, x8, 0, 1, 2, 3, 4, 5, 6, 7, 0, 1, 2, 3, 4, 5, 6, 7);  // went through memory
-  const v16 u = k * perm<v16, 0, 0, 0, 0, 2, 2, 2, 2, 1, 1, 1, 1, 3, 3, 3, 3>(x16, x16);
-  const v8 h = v8(__builtin_shufflevector(u, u, 0, 1, 2, 3, 4, 5, 6, 7)) + v8(__builtin_shufflevector(u, u, 8, 9, 10, 11, 12, 13, 14, 15));
-  const v4 r = lo(h) + hi(h);
-  rga::point<float> out;
-  store_lanes(out, r);
-  return out;
+  return item16(k, x16);
 }
 // The same with both 128- and 256-bit duplications as broadcast loads (intrinsics, the zero-masked ones: the others
 // trip g++ 12's -Wmaybe-uninitialized in its own header; g++ emits a
@@ -148,31 +170,18 @@ RGA_ALWAYS_INLINE rga::point<float> point16(const rga::motor<float>& q, const rg
 RGA_ALWAYS_INLINE v16 point_map16_bcast(const rga::motor<float>& q) {
   const v16 s = v16(_mm512_castpd_ps(_mm512_maskz_broadcast_f64x4(0xff, _mm256_loadu_pd(reinterpret_cast<const double*>(&q))))) *
                 v16{1, 1, 1, 1, 2, 2, 2, 0, -1, -1, -1, -1, -2, -2, -2, -2};
-  const v16 bx = splat_member<v16>(q.vx), by = splat_member<v16>(q.vy), bz = splat_member<v16>(q.vz), bw = splat_member<v16>(q.vw);
-  return v16(v16(bx * perm<v16, WM_C0X, WM_C2X, WM_C1X, WM_TX>(s, s) + by * perm<v16, WM_C0Y, WM_C2Y, WM_C1Y, WM_TY>(s, s)) +
-             v16(bz * perm<v16, WM_C0Z, WM_C2Z, WM_C1Z, WM_TZ>(s, s) + bw * perm<v16, WM_C0W, WM_C2W, WM_C1W, WM_TW>(s, s))) +
-         v16{-0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, -0.0f, 1.0f};
+  return map16_from(q, s);
 }
 RGA_ALWAYS_INLINE rga::point<float> point16_bcast(const rga::motor<float>& q, const rga::point<float>& p) {
   const v16 k = point_map16_bcast(q);
   const v16 x16 = v16(_mm512_maskz_broadcast_f32x4(0xffff, _mm_loadu_ps(&p.x)));
-  const v16 u = k * perm<v16, 0, 0, 0, 0, 2, 2, 2, 2, 1, 1, 1, 1, 3, 3, 3, 3>(x16, x16);
-  const v8 h = v8(__builtin_shufflevector(u, u, 0, 1, 2, 3, 4, 5, 6, 7)) + v8(__builtin_shufflevector(u, u, 8, 9, 10, 11, 12, 13, 14, 15));
-  const v4 r = lo(h) + hi(h);
-  rga::point<float> out;
-  store_lanes(out, r);
-  return out;
+  return item16(k, x16);
 }
 
 // The broadcast-load map, then the item stage from memory (the columns taken out in the first stage).
 RGA_ALWAYS_INLINE rga::point<float> point16_bcast_memory(const rga::motor<float>& q, const rga::point<float>& p) {
   const v16 k = point_map16_bcast(q);
-  const v4 c0 = __builtin_shufflevector(k, k, 0, 1, 2, 3), c2 = __builtin_shufflevector(k, k, 4, 5, 6, 7),
-           c1 = __builtin_shufflevector(k, k, 8, 9, 10, 11), t = __builtin_shufflevector(k, k, 12, 13, 14, 15);
-  const v4 r = v4(c0 * splat<v4>(p.x) + c1 * splat<v4>(p.y)) + v4(c2 * splat<v4>(p.z) + t * splat<v4>(p.w));
-  rga::point<float> out;
-  store_lanes(out, r);
-  return out;
+  return item16_memory(k, p);
 }
 
 // The broadcast-load map, then a paired item stage whose operands are broadcast loads:
@@ -195,12 +204,7 @@ RGA_ALWAYS_INLINE rga::point<float> point16_bcast_paired(const rga::motor<float>
 // stage from memory (4 broadcast loads, 4 multiplies, 3 adds).
 RGA_ALWAYS_INLINE rga::point<float> point16_memory(const rga::motor<float>& q, const rga::point<float>& p) {
   const v16 k = point_map16(q);
-  const v4 c0 = __builtin_shufflevector(k, k, 0, 1, 2, 3), c2 = __builtin_shufflevector(k, k, 4, 5, 6, 7),
-           c1 = __builtin_shufflevector(k, k, 8, 9, 10, 11), t = __builtin_shufflevector(k, k, 12, 13, 14, 15);
-  const v4 r = v4(c0 * splat<v4>(p.x) + c1 * splat<v4>(p.y)) + v4(c2 * splat<v4>(p.z) + t * splat<v4>(p.w));
-  rga::point<float> out;
-  store_lanes(out, r);
-  return out;
+  return item16_memory(k, p);
 }
 
 }  // namespace wide_map
