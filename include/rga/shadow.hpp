@@ -224,7 +224,7 @@ class shadow {
   H r_;
 
   [[nodiscard]] static constexpr bool compared(bool on_working, bool on_reference) {
-    if (!std::is_constant_evaluated() && on_working != on_reference)
+    if (!RGA_CONSTANT_EVALUATED() && on_working != on_reference)
       detail::shadow_branch_counter().fetch_add(1, std::memory_order_relaxed);
     return on_working;
   }

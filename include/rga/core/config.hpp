@@ -58,6 +58,18 @@
 #define RGA_ALWAYS_INLINE inline
 #endif
 
+// Whether the call is being constant evaluated. The builtin, not std::is_constant_evaluated(): g++
+// folds the builtin while it lowers the function, so the branch not taken (the scalar rendering
+// beside a lane kernel) is never gimplified, where std::is_constant_evaluated() is a call that
+// folds only after inlining, by which time both branches went through the early passes (0.03 G
+// instructions of g++ for two float motors composed, docs/compile_time.md).
+#if defined(__GNUC__) || defined(__clang__)
+#define RGA_CONSTANT_EVALUATED() __builtin_is_constant_evaluated()
+#else
+#include <type_traits>
+#define RGA_CONSTANT_EVALUATED() std::is_constant_evaluated()
+#endif
+
 // The same for a lambda's call operator (written after the parameter list).
 #if defined(__GNUC__) || defined(__clang__)
 #define RGA_ALWAYS_INLINE_LAMBDA __attribute__((always_inline))

@@ -319,7 +319,7 @@ template <class T>
     return x;
   } else {
     if constexpr (detail::fallback_root<T>)
-      if (std::is_constant_evaluated()) return detail::ce_sqrt(x);
+      if (RGA_CONSTANT_EVALUATED()) return detail::ce_sqrt(x);
     if constexpr (adl::has_sqrt<T>) {
       using std::sqrt;
       return T(sqrt(x));
@@ -338,7 +338,7 @@ template <class T>
     return x;
   } else {
     if constexpr (detail::fallback_angle<T>)
-      if (std::is_constant_evaluated()) return detail::ce_sin(x);
+      if (RGA_CONSTANT_EVALUATED()) return detail::ce_sin(x);
     if constexpr (adl::has_sin<T>) {
       using std::sin;
       return T(sin(x));
@@ -357,7 +357,7 @@ template <class T>
     return x;
   } else {
     if constexpr (detail::fallback_angle<T>)
-      if (std::is_constant_evaluated()) return detail::ce_cos(x);
+      if (RGA_CONSTANT_EVALUATED()) return detail::ce_cos(x);
     if constexpr (adl::has_cos<T>) {
       using std::cos;
       return T(cos(x));
@@ -376,7 +376,7 @@ template <class T>
     return y;
   } else {
     if constexpr (detail::fallback_root<T>)
-      if (std::is_constant_evaluated()) return detail::ce_atan2(y, x);
+      if (RGA_CONSTANT_EVALUATED()) return detail::ce_atan2(y, x);
     if constexpr (adl::has_atan2<T>) {
       using std::atan2;
       return T(atan2(y, x));

@@ -214,7 +214,7 @@ template <class Op, shape_t Keep, class A, class B, std::size_t... K>
       using LK = lanes::lane_kernel<T, Plan, Plan::term_count, Plan::size, na, nb>;
       if constexpr (PK::chosen_per_item) {
         T buf[Plan::size];  // in the result's memory order
-        if (std::is_constant_evaluated()) {
+        if (RGA_CONSTANT_EVALUATED()) {
           lanes::packed_eval<PK, PA, PB, Plan::size, na, nb>(buf, slot_pointers(a), slot_pointers(b));
         } else if constexpr (PR::direct) {
           R res;
@@ -228,7 +228,7 @@ template <class Op, shape_t Keep, class A, class B, std::size_t... K>
         return make_result<Alg, T, Plan::shape>(r);
       } else {
         if constexpr (LK::chosen_per_item) {
-          if (!std::is_constant_evaluated()) {
+          if (!RGA_CONSTANT_EVALUATED()) {
             lanes::lane_emit<LK, Plan::size, na, nb>(r.data(), slot_pointers(a), slot_pointers(b));
             return make_result<Alg, T, Plan::shape>(r);
           }

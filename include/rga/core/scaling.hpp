@@ -69,7 +69,7 @@ template <class T, long k>
     constexpr T v = pow2_of<T>(k);
     return v;
   } else {
-    if (std::is_constant_evaluated()) return pow2_of<T>(k);
+    if (RGA_CONSTANT_EVALUATED()) return pow2_of<T>(k);
     return pow2_cached<T, k>();
   }
 }
@@ -206,7 +206,7 @@ template <class Part, value X>
 template <class Part, value X>
 [[nodiscard]] constexpr bool needs_rescaling(const X& x, scalar_of<X>& s) {
   using T = scalar_of<X>;
-  if (std::is_constant_evaluated() && too_large_to_square(Part::of(x))) {
+  if (RGA_CONSTANT_EVALUATED() && too_large_to_square(Part::of(x))) {
     s = std::numeric_limits<T>::infinity();  // what the square would have been
     return true;
   }

@@ -56,7 +56,7 @@ inline constexpr bool runtime_unit_checks = false;
 // (Callers guard it with `if constexpr (unit_checked<T>)`: other scalars may lack `<=`.)
 template <class T>
 [[nodiscard]] constexpr bool unit_check_active() {
-  return unit_checked<T> && (std::is_constant_evaluated() || runtime_unit_checks);
+  return unit_checked<T> && (RGA_CONSTANT_EVALUATED() || runtime_unit_checks);
 }
 
 // The check of an operator with squared weight norm n2, constraint value c (0 for a motion that

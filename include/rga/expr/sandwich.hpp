@@ -212,7 +212,7 @@ template <value X, value U>
   // The lanes at run time where they pay; the scalar fused kernel, the same values bit for bit,
   // in constant evaluation and elsewhere.
   if constexpr (detail::sandwich_runs_lanes<X, U>())
-    if (!std::is_constant_evaluated()) return plan::template eval_quadratic_lanes<T, T, detail::memory_positions<X>>(x, u);
+    if (!RGA_CONSTANT_EVALUATED()) return plan::template eval_quadratic_lanes<T, T, detail::memory_positions<X>>(x, u);
   return sandwich_operator<algebra_of<X>, T, shape_of<X>, shape_of<U>>(x)(u);
 }
 template <value X, value U>

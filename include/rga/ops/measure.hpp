@@ -161,7 +161,7 @@ template <value A, value B>
   if constexpr (detail::scaled_norms<T>) {
     const auto scaled = [](const auto& x, const auto& y) { return detail::distance_of<true, T>(x, y); };
     // In constant evaluation an overflowing square is a compile error, not ∞: the scaled path.
-    if (std::is_constant_evaluated()) return detail::at_unit_weights<T>(a, b, scaled);
+    if (RGA_CONSTANT_EVALUATED()) return detail::at_unit_weights<T>(a, b, scaled);
     const auto m = detail::distance_of<false, T>(a, b);
     if (!detail::magnitude_trusted<T>(m, a, b)) return detail::at_unit_weights<T>(a, b, scaled);
     return m;
@@ -178,7 +178,7 @@ template <value A, value B>
   using T = common_scalar_t<scalar_of<A>, scalar_of<B>>;
   if constexpr (detail::scaled_norms<T>) {
     const auto scaled = [](const auto& x, const auto& y) { return detail::angle_of<true, T>(x, y); };
-    if (std::is_constant_evaluated()) return detail::at_unit_weights<T>(a, b, scaled);
+    if (RGA_CONSTANT_EVALUATED()) return detail::at_unit_weights<T>(a, b, scaled);
     const auto m = detail::angle_of<false, T>(a, b);
     if (!detail::magnitude_trusted<T>(m, a, b)) return detail::at_unit_weights<T>(a, b, scaled);
     return m;

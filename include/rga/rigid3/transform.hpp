@@ -204,7 +204,7 @@ template <class A, class B>
   using namespace detail::motion;
   detail::expects_unit_operator(q);
   if constexpr (lanes_taken<A, B, point_lane_cost>())
-    if (!std::is_constant_evaluated()) return point_motor_lanes(q, p);
+    if (!RGA_CONSTANT_EVALUATED()) return point_motor_lanes(q, p);
   return point_motor(parts<T>(q), {T(p.x), T(p.y), T(p.z)}, T(p.w));
 }
 // Q ⟇ l ⟇ Q̰ (precondition: transform_needs_unit_operator): in two stages, 51 multiplies and 60
@@ -215,7 +215,7 @@ template <class A, class B>
   using namespace detail::motion;
   detail::expects_unit_operator(q);
   if constexpr (form_of<T, line_lane_cost>() == transform_form::two_stages && lanes_taken<A, B, line_lane_cost>())
-    if (!std::is_constant_evaluated()) return line_two_stage_lanes(q, l);
+    if (!RGA_CONSTANT_EVALUATED()) return line_two_stage_lanes(q, l);
   return line_two_stage_scalar(as_motor<T>(q), line<T>(T(l.vx), T(l.vy), T(l.vz), T(l.mx), T(l.my), T(l.mz)));
 }
 // Q ⟇ g ⟇ Q̰ (precondition: transform_needs_unit_operator): in two stages, 33 multiplies and 39
@@ -226,7 +226,7 @@ template <class A, class B>
   using namespace detail::motion;
   detail::expects_unit_operator(q);
   if constexpr (form_of<T, plane_lane_cost>() == transform_form::two_stages && lanes_taken<A, B, plane_lane_cost>())
-    if (!std::is_constant_evaluated()) return plane_two_stage_lanes(q, g);
+    if (!RGA_CONSTANT_EVALUATED()) return plane_two_stage_lanes(q, g);
   return plane_two_stage_scalar(as_motor<T>(q), plane<T>(T(g.x), T(g.y), T(g.z), T(g.w)));
 }
 // Q ⟇ R ⟇ Q̰: the motion R seen in the frame moved by Q (transform_needs_unit_operator; 51 multiplies, 39 adds).
