@@ -33,62 +33,97 @@ struct plan_data {
   term terms[Cap == 0 ? 1 : Cap] = {};
 };
 
-// The plan of one product (binary) or unary map from its table (NB blades; a binary table has
-// rows of NB entries, a unary table one entry per blade) for operand shapes sa (and sb), keeping
-// only the result blades in keep. One function for every plan of a capacity: the shapes are
-// arguments, not template parameters, so a new pair of shapes costs one constant evaluation and
-// no instantiation. Written for the compilers' constant evaluators: plain arrays (no operator[]
-// calls), builtins for the bit scans, two passes over the operand blade pairs (count, place).
+// A plan from its non-zero entries (records as fill_pairs writes them: coef, the operands'
+// positions i and j in their lists ia and ib, the result blade), in the order the pairs were
+// visited, keeping only the result blades in keep: counted by result blade, then placed by slot.
 template <std::size_t Cap, std::size_t NB>
-[[nodiscard]] constexpr plan_data<Cap> compute_plan(const table_entry* table, const shape_t* rows, shape_t sa, shape_t sb, bool binary,
-                                                    shape_t keep) {
-  struct found {  // no default member initializers: the array is not zero-filled first
-    std::uint8_t i, j, index;
-    int coef;
-  };
-  found all[Cap == 0 ? 1 : Cap];
+[[nodiscard]] constexpr plan_data<Cap> plan_from_entries(const long long* rec, std::size_t n, const std::uint8_t* ia,
+                                                         const std::uint8_t* ib, bool binary, shape_t keep) {
   plan_data<Cap> p{};
   std::uint16_t positives[NB] = {}, totals[NB] = {};
-  std::size_t n = 0;
-  std::uint8_t i = 0;
-  for (shape_t x = sa; x != 0; x &= x - 1, ++i) {
-    const std::size_t a = static_cast<std::size_t>(__builtin_ctzll(x));
-    const std::size_t before = n;
-    // The blades b of sb whose product with a is non-zero (rows[a], from the table; one pass
-    // for a unary map), the unkept products skipped. No helper lambda: a call is a step of the
-    // evaluator. (Scanning every pair instead of building rows saves 0.03 G on a TU with one
-    // product but costs more on TUs with many sparse ones.)
-    for (shape_t y = binary ? rows[a] & sb : 1; y != 0; y &= y - 1) {
-      const std::size_t b = static_cast<std::size_t>(__builtin_ctzll(y));
-      const auto j = binary ? static_cast<std::uint8_t>(__builtin_popcountll(sb & ((shape_t{2} << b) - 1)) - 1) : std::uint8_t{0};
-      const table_entry e = table[binary ? a * NB + b : a];
-      if (e.coef == 0 || !((keep >> e.index) & 1u)) continue;
-      all[n++] = {i, j, e.index, e.coef};
-      if (binary) p.needed_b |= y & (~y + 1);
-      ++totals[e.index];
-      if (e.coef > 0) ++positives[e.index];
-    }
-    if (n != before) p.needed_a |= x & (~x + 1);
+  const bool keep_all = keep == ~shape_t{0};
+  for (std::size_t k = 0; k < n; ++k) {
+    const long long e = rec[k];
+    const std::size_t index = static_cast<std::size_t>(e & 255);
+    if (!keep_all && !((keep >> index) & 1u)) continue;
+    ++totals[index];
+    if (e > 0) ++positives[index];
   }
-  p.count = n;
-  std::uint16_t next_positive[NB] = {}, next_negative[NB] = {};
-  std::uint8_t slot[NB] = {};
+  std::uint16_t begin[NB], next_positive[NB], next_negative[NB];
+  std::uint8_t slot[NB];
   std::uint16_t at = 0, s = 0;
   for (std::size_t b = 0; b < NB; ++b) {
     if (totals[b] == 0) continue;
     p.shape |= shape_t{1} << b;
-    next_positive[b] = at;
+    begin[b] = next_positive[b] = at;
     next_negative[b] = static_cast<std::uint16_t>(at + positives[b]);
     at = static_cast<std::uint16_t>(at + totals[b]);
     slot[b] = static_cast<std::uint8_t>(s++);
   }
+  p.count = at;
+  // a slot's first term is the one at its beginning (its first positive one, if any)
   for (std::size_t k = 0; k < n; ++k) {
-    const found f = all[k];
-    const std::uint16_t t = f.coef > 0 ? next_positive[f.index]++ : next_negative[f.index]++;
-    p.terms[t] = {f.i, binary ? std::uint32_t(f.j) : no_operand, slot[f.index], false, f.coef};
+    const long long e = rec[k];
+    const std::size_t index = static_cast<std::size_t>(e & 255);
+    if (!keep_all && !((keep >> index) & 1u)) continue;
+    const std::uint16_t t = e > 0 ? next_positive[index]++ : next_negative[index]++;
+    const std::uint32_t i = static_cast<std::uint32_t>((e >> 16) & 255), j = static_cast<std::uint32_t>((e >> 8) & 255);
+    p.terms[t] = {i, binary ? j : no_operand, slot[index], t == begin[index], entry_coef(e)};
+    p.needed_a |= shape_t{1} << ia[i];
+    if (binary) p.needed_b |= shape_t{1} << ib[j];
   }
-  for (std::size_t k = 0; k < n; ++k) p.terms[k].first = k == 0 || p.terms[k - 1].slot != p.terms[k].slot;
   return p;
+}
+
+// The plan of one product (binary) or unary map from its table (NB blades; a binary table has
+// rows of NB entries, a unary table one entry per blade) for operand shapes sa (and sb), keeping
+// only the result blades in keep: the path of the unary maps and of user operations. One
+// function for every plan of a capacity: the shapes are arguments, not template parameters, so a
+// new pair of shapes costs one constant evaluation and no instantiation. Written for the
+// compilers' constant evaluators: plain arrays (no operator[] calls), builtins for the bit scans.
+template <std::size_t Cap, std::size_t NB>
+[[nodiscard]] constexpr plan_data<Cap> compute_plan(const table_entry* table, const shape_t* rows, shape_t sa, shape_t sb, bool binary,
+                                                    shape_t keep) {
+  std::uint8_t ia[NB], ib[NB];
+  std::size_t na = 0, nb = 0;
+  for (shape_t x = sa; x != 0; x &= x - 1) ia[na++] = static_cast<std::uint8_t>(__builtin_ctzll(x));
+  for (shape_t y = sb; y != 0; y &= y - 1) ib[nb++] = static_cast<std::uint8_t>(__builtin_ctzll(y));
+  long long rec[Cap == 0 ? 1 : Cap];
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < na; ++i) {
+    const std::size_t a = ia[i];
+    const long long at = static_cast<long long>(i << 16);
+    if (!binary) {
+      const table_entry e = table[a];
+      if (e.coef != 0) rec[n++] = e.coef * (1ll << 24) + at + e.index;
+      continue;
+    }
+    // The blades b of sb whose product with a is non-zero (rows[a], from the table). No helper
+    // lambda: a call is a step of the evaluator.
+    for (shape_t y = rows[a] & sb; y != 0; y &= y - 1) {
+      const std::size_t b = static_cast<std::size_t>(__builtin_ctzll(y));
+      const long long j = __builtin_popcountll(sb & ((shape_t{2} << b) - 1)) - 1;
+      const table_entry e = table[a * NB + b];
+      rec[n++] = e.coef * (1ll << 24) + at + j * 256 + e.index;
+    }
+  }
+  return plan_from_entries<Cap, NB>(rec, n, ia, ib, binary, keep);
+}
+
+// The plan of a built-in binary operation for operand shapes sa, sb: the entries of just the pairs
+// of sa x sb, from the algebra's flat basis and the operation's rule (fill_pairs, the function
+// its table is made by), without the table: the same terms in the same order as compute_plan
+// gives from the table (tests/static/tables.cpp).
+template <std::size_t Cap, std::size_t NB>
+[[nodiscard]] constexpr plan_data<Cap> compute_rule_plan(const flat_algebra<NB>& f, pair_rule r, shape_t sa, shape_t sb,
+                                                         shape_t keep) {
+  std::uint8_t ia[NB], ib[NB];
+  std::size_t na = 0, nb = 0;
+  for (shape_t x = sa; x != 0; x &= x - 1) ia[na++] = static_cast<std::uint8_t>(__builtin_ctzll(x));
+  for (shape_t y = sb; y != 0; y &= y - 1) ib[nb++] = static_cast<std::uint8_t>(__builtin_ctzll(y));
+  long long rec[Cap == 0 ? 1 : Cap];
+  const std::size_t n = fill_pairs<NB>(f, r, ia, na, ib, nb, rec);
+  return plan_from_entries<Cap, NB>(rec, n, ia, ib, true, keep);
 }
 
 // For a binary table: rows[a] = the blades b with a non-zero product a (op) b, so that a plan
@@ -109,13 +144,32 @@ template <class Op, class Alg>
 inline constexpr std::array<shape_t, blade_count<Alg>> nonzero_rows =
     make_nonzero_rows<blade_count<Alg>>(Op::template table<Alg>.data(), Op::template table<Alg>.size());
 
+// A binary operation that names a pair_rule (the built-in ones): its plans are computed pair by
+// pair (compute_rule_plan), any other operation's from its table.
+template <class Op>
+concept has_pair_rule = requires {
+  { Op::rule } -> std::convertible_to<pair_rule>;
+};
+
+// The plan's data: from the table (unary maps, user operations) or by the rule. A class per
+// source, so that a rule's plan never names, and so never builds, the operation's table.
+template <class Alg, class Op, std::size_t Cap, shape_t SA, shape_t SB, shape_t Keep, bool Binary, bool Rule>
+struct plan_source {
+  static constexpr plan_data<Cap> data = compute_plan<Cap, blade_count<Alg>>(
+      Op::template table<Alg>.data(), nonzero_rows<Op, Alg>.data(), SA, SB, Binary, Keep);
+};
+template <class Alg, class Op, std::size_t Cap, shape_t SA, shape_t SB, shape_t Keep>
+struct plan_source<Alg, Op, Cap, SA, SB, Keep, true, true> {
+  static constexpr plan_data<Cap> data = compute_rule_plan<Cap, blade_count<Alg>>(flat<Alg>, Op::rule, SA, SB, Keep);
+};
+
 // The terms of one product (Binary) or unary map for operand shapes SA (and SB). Keep: the
 // result blades wanted (an enclosing projection or target); the others are not computed.
 template <class Alg, class Op, shape_t SA, shape_t SB, shape_t Keep, bool Binary>
 struct product_plan {
-  static constexpr plan_data<shape_size(SA) * (Binary ? shape_size(SB) : 1)> data =
-      compute_plan<shape_size(SA) * (Binary ? shape_size(SB) : 1), blade_count<Alg>>(
-          Op::template table<Alg>.data(), nonzero_rows<Op, Alg>.data(), SA, SB, Binary, Keep);
+  static constexpr const plan_data<shape_size(SA) * (Binary ? shape_size(SB) : 1)>& data =
+      plan_source<Alg, Op, shape_size(SA) * (Binary ? shape_size(SB) : 1), SA, SB, Keep, Binary,
+                  Binary && has_pair_rule<Op>>::data;
   static constexpr shape_t shape = data.shape;
   static constexpr std::size_t size = shape_size(shape);
   // The operand blades that reach a kept result blade (what a lazy operand must compute).

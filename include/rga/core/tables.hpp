@@ -21,117 +21,170 @@ template <algebra_descriptor A>
 using unary_table = std::array<table_entry, blade_count<A>>;
 
 // The tables are built in constant evaluation, once per algebra and operation; the code below is
-// written for the compilers' evaluators, which pay for every call and every std::array subscript:
-// the basis is read once into plain arrays, bit loops run over set bits only, results are written
-// through a pointer. (A product table of rigid3 took a few hundred thousand evaluation steps
-// before; the umbrella header builds about a dozen tables.)
+// written for the compilers' evaluators, which pay for every call, every std::array subscript and
+// every aggregate element store: the basis is read once per algebra into plain arrays
+// (flat_algebra), shared by every table and product plan, bit loops run over set bits only,
+// results are written through a pointer.
 
 // Sign of reordering canonical(a) canonical(b) into ascending order: each vector of b passes
 // every vector of a with a larger index, so the parity of the swaps is that of the vectors of a
 // above an odd number of vectors of b: the bits of a in the prefix parity of b shifted up by one
 // (no loop: n <= 6 needs shifts up to 4).
-[[nodiscard]] constexpr int reorder_sign(std::uint32_t a, std::uint32_t b) {
+[[nodiscard]] constexpr std::uint32_t prefix_parity_above(std::uint32_t b) {
   std::uint32_t above = b << 1;  // bit m: the parity of b's vectors below m
   above ^= above << 1;
   above ^= above << 2;
   above ^= above << 4;
-  return (std::popcount(a & above) & 1) ? -1 : 1;
+  return above;
+}
+[[nodiscard]] constexpr int reorder_sign(std::uint32_t a, std::uint32_t b) {
+  return (__builtin_popcount(a & prefix_parity_above(b)) & 1) ? -1 : 1;
 }
 
-// The basis of A in plain arrays: mask, sign and (by mask) index of each blade, and the product
-// of the metric entries of each set of vectors (by mask).
-template <algebra_descriptor A>
-struct flat_basis {
-  std::uint32_t mask[blade_count<A>];
-  int sign[blade_count<A>];
-  std::uint8_t index_of_mask[blade_count<A>];
-  int metric_of_mask[blade_count<A>];
-
-  constexpr flat_basis() : mask{}, sign{}, index_of_mask{}, metric_of_mask{} {
-    metric_of_mask[0] = 1;
-    for (std::size_t i = 0; i < blade_count<A>; ++i) {
-      mask[i] = A::basis.blades[i].mask;
-      sign[i] = A::basis.blades[i].sign;
-      index_of_mask[i] = A::basis.index_of_mask[i];
-      // a set of vectors: its lowest vector's entry times the rest's product (already computed)
-      if (i != 0) metric_of_mask[i] = A::metric[static_cast<std::size_t>(std::countr_zero(i))] * metric_of_mask[i & (i - 1)];
-    }
-  }
-
-  // Product of named blades i and j under the geometric product (or, with exterior = true, the
-  // wedge product, which keeps only disjoint blades).
-  [[nodiscard]] constexpr table_entry product(std::size_t i, std::size_t j, bool exterior) const {
-    const std::uint32_t common = mask[i] & mask[j];
-    if (exterior && common) return {};
-    const int coef = metric_of_mask[common];
-    if (coef == 0) return {};
-    const std::uint8_t k = index_of_mask[mask[i] ^ mask[j]];
-    // canonical(result) = sign * named(result)
-    return {sign[i] * sign[j] * reorder_sign(mask[i], mask[j]) * coef * sign[k], k};
-  }
+// The basis of an algebra of NB blades in plain arrays: one constant per algebra (flat<A>),
+// which every table and every product plan of it reads.
+template <std::size_t NB>
+struct flat_algebra {
+  std::uint32_t mask[NB];           // blade i's vectors
+  int sign[NB];                     // named blade i = sign · canonical
+  std::uint8_t index_of_mask[NB];   // canonical mask -> blade
+  int metric_of_mask[NB];           // the product of the metric entries of a set of vectors
+  int sign_of_mask[NB];             // sign[index_of_mask[m]]
+  // The complements: right(i) = right_coef[i] · blade right_index[i], left(i) likewise.
+  int right_coef[NB], left_coef[NB];
+  std::uint8_t right_index[NB], left_index[NB];
+  // For the antiproducts (left(op(right a, right b))): operand i as its right complement (mask,
+  // sign · complement coefficient), the product's canonical blade by mask back through the left
+  // complement (coefficient, blade).
+  std::uint32_t anti_mask[NB];
+  int anti_sign[NB], anti_sign_of_mask[NB];
+  std::uint8_t anti_index_of_mask[NB];
 };
 
-// The products of every pair of blades with masks ma[i], mb[j] and signs sa[i], sb[j] (named =
-// sign · canonical): entry (i, j) is blade index_of_mask[m] with coefficient sa sb · (the
-// reordering sign) · (the metric of the common vectors) · rs[m], m = ma ^ mb, into out[i · NB
-// + j] (rs and ri: the result's sign and index by mask, so that the antiproducts map the product
-// back through the left complement). The pair's work is inline, with the prefix parity of each
-// b hoisted out of the loop: g++'s constant evaluator pays for every call and every step, and
-// the small TU builds the ⟇ table (docs/compile_time.md).
-template <std::size_t NB>
-constexpr void fill_products(const std::uint32_t* ma, const int* sa, const std::uint32_t* mb, const int* sb,
-                             const int* metric_of_mask, const int* rs, const std::uint8_t* ri, bool exterior,
-                             table_entry* out) {
-  std::uint32_t above[NB];  // bit m: the parity of b's vectors below m (see reorder_sign)
-  for (std::size_t j = 0; j < NB; ++j) {
-    std::uint32_t x = mb[j] << 1;
-    x ^= x << 1;
-    x ^= x << 2;
-    x ^= x << 4;
-    above[j] = x;
+template <algebra_descriptor A>
+[[nodiscard]] constexpr flat_algebra<blade_count<A>> make_flat_algebra() {
+  constexpr std::size_t nb = blade_count<A>;
+  constexpr std::uint32_t all = nb - 1;
+  flat_algebra<nb> f{};
+  for (std::size_t i = 0; i < nb; ++i) {
+    const std::uint32_t m = A::basis.blades[i].mask;
+    f.mask[i] = m;
+    f.sign[i] = A::basis.blades[i].sign;
+    f.index_of_mask[i] = A::basis.index_of_mask[i];
+    f.sign_of_mask[m] = f.sign[i];
   }
-  for (std::size_t i = 0; i < NB; ++i) {
-    const std::uint32_t a = ma[i];
-    for (std::size_t j = 0; j < NB; ++j) {
+  f.metric_of_mask[0] = 1;
+  // a set of vectors: its lowest vector's entry times the rest's product (already computed)
+  for (std::size_t i = 1; i < nb; ++i)
+    f.metric_of_mask[i] = A::metric[static_cast<std::size_t>(__builtin_ctz(static_cast<unsigned>(i)))] * f.metric_of_mask[i & (i - 1)];
+  // u ^ right(u) = antiscalar = left(u) ^ u: the wedge of i and the complementary blade k is
+  // sign_i sign_k (reordering sign) times the named antiscalar's sign, and the complement is that
+  // coefficient (+-1) times blade k.
+  const int antiscalar_sign = f.sign_of_mask[all];
+  for (std::size_t i = 0; i < nb; ++i) {
+    const std::uint32_t m = f.mask[i], c = all ^ m;
+    const std::uint8_t k = f.index_of_mask[c];
+    const int s = f.sign[i] * f.sign[k] * antiscalar_sign;
+    f.right_coef[i] = s * reorder_sign(m, c);
+    f.left_coef[i] = s * reorder_sign(c, m);
+    f.right_index[i] = k;
+    f.left_index[i] = k;
+    f.anti_mask[i] = c;
+    f.anti_sign[i] = f.right_coef[i] * f.sign[k];
+    f.anti_sign_of_mask[m] = f.sign[i] * f.left_coef[i];
+    f.anti_index_of_mask[m] = k;
+  }
+  return f;
+}
+template <algebra_descriptor A>
+inline constexpr flat_algebra<blade_count<A>> flat = make_flat_algebra<A>();
+
+// How a built-in binary operation's entries follow from the flat basis: the geometric product
+// (exterior: the wedge, which keeps only disjoint blades), their anti-operations (De Morgan:
+// left(op(right a, right b))), and the dot and antidot (only equal blades pair up, scaled by the
+// metric (antidot: the antimetric) into the scalar (antiscalar)).
+enum class pair_rule : std::uint8_t { geometric, exterior, anti_geometric, anti_exterior, dot, antidot };
+
+// A non-zero entry as one integer, in the order the pairs were visited: coef · 2^24 + i · 2^16 +
+// j · 2^8 + the result blade (i, j: the positions in the two operand lists).
+[[nodiscard]] constexpr long long entry_coef(long long e) { return e >> 24; }
+
+// The entries of blades ia[0..na) (op) blades ib[0..nb) under rule r: the non-zero ones, as
+// records in (i, j) order into out; returns their count. The one entry function: the tables
+// (every pair of blades) and the product plans (the pairs of two shapes) are both made by it.
+// The pair's work is inline, with each b's mask, sign and prefix parity hoisted out of the loop.
+template <std::size_t NB>
+constexpr std::size_t fill_pairs(const flat_algebra<NB>& f, pair_rule r, const std::uint8_t* ia, std::size_t na,
+                                 const std::uint8_t* ib, std::size_t nb, long long* out) {
+  std::size_t n = 0;
+  if (r == pair_rule::dot || r == pair_rule::antidot) {
+    const std::uint32_t flip = r == pair_rule::dot ? 0u : static_cast<std::uint32_t>(NB - 1);
+    const long long index = f.index_of_mask[flip];
+    for (std::size_t i = 0; i < na; ++i)
+      for (std::size_t j = 0; j < nb; ++j) {
+        if (ia[i] != ib[j]) continue;
+        const long long coef = f.metric_of_mask[flip ^ f.mask[ia[i]]];
+        if (coef != 0) out[n++] = coef * (1ll << 24) + static_cast<long long>((i << 16) | (j << 8)) + index;
+      }
+    return n;
+  }
+  const bool anti = r == pair_rule::anti_geometric || r == pair_rule::anti_exterior;
+  const bool exterior = r == pair_rule::exterior || r == pair_rule::anti_exterior;
+  const std::uint32_t* const masks = anti ? f.anti_mask : f.mask;
+  const int* const signs = anti ? f.anti_sign : f.sign;
+  const int* const rs = anti ? f.anti_sign_of_mask : f.sign_of_mask;
+  const std::uint8_t* const ri = anti ? f.anti_index_of_mask : f.index_of_mask;
+  const int* const metric = f.metric_of_mask;
+  std::uint32_t mb[NB], above[NB];
+  int sb[NB];
+  for (std::size_t j = 0; j < nb; ++j) {
+    mb[j] = masks[ib[j]];
+    sb[j] = signs[ib[j]];
+    above[j] = prefix_parity_above(mb[j]);
+  }
+  for (std::size_t i = 0; i < na; ++i) {
+    const std::uint32_t a = masks[ia[i]];
+    const int sa = signs[ia[i]];
+    const long long at = static_cast<long long>(i << 16);
+    for (std::size_t j = 0; j < nb; ++j) {
       const std::uint32_t common = a & mb[j];
       if (exterior && common) continue;
-      const int coef = metric_of_mask[common];
+      const int coef = metric[common];
       if (coef == 0) continue;
       const std::uint32_t m = a ^ mb[j];
-      const int sign = (std::popcount(a & above[j]) & 1) ? -sa[i] : sa[i];
-      out[i * NB + j] = {sign * sb[j] * coef * rs[m], ri[m]};
+      const int sign = (__builtin_popcount(a & above[j]) & 1) ? -sa : sa;
+      out[n++] = static_cast<long long>(sign * sb[j] * coef * rs[m]) * (1ll << 24) + at + static_cast<long long>(j << 8) + ri[m];
     }
   }
+  return n;
 }
 
+// The table of a rule: every pair of blades.
 template <algebra_descriptor A>
-[[nodiscard]] constexpr binary_table<A> make_product_table(bool exterior) {
+[[nodiscard]] constexpr binary_table<A> make_rule_table(pair_rule r) {
   constexpr std::size_t nb = blade_count<A>;
-  const flat_basis<A> basis{};
-  int rs[nb] = {};  // by mask: canonical = sign · named
-  for (std::size_t i = 0; i < nb; ++i) rs[basis.mask[i]] = basis.sign[i];
+  std::uint8_t blades[nb];
+  for (std::size_t i = 0; i < nb; ++i) blades[i] = static_cast<std::uint8_t>(i);
+  long long rec[nb * nb];
+  const std::size_t n = fill_pairs<nb>(flat<A>, r, blades, nb, blades, nb, rec);
   binary_table<A> t{};
-  fill_products<nb>(basis.mask, basis.sign, basis.mask, basis.sign, basis.metric_of_mask, rs, basis.index_of_mask,
-                    exterior, t.data());
+  table_entry* const out = t.data();
+  for (std::size_t k = 0; k < n; ++k) {
+    const long long e = rec[k];
+    out[((e >> 16) & 255) * nb + ((e >> 8) & 255)] = {static_cast<int>(entry_coef(e)), static_cast<std::uint8_t>(e & 255)};
+  }
   return t;
 }
 
 // Complements: u ^ right(u) = antiscalar, left(u) ^ u = antiscalar.
 template <algebra_descriptor A>
-constexpr void fill_complement_table(const flat_basis<A>& basis, bool right, table_entry* out) {
-  constexpr std::uint32_t all = blade_count<A> - 1;
-  for (std::size_t i = 0; i < blade_count<A>; ++i) {
-    const std::uint8_t k = basis.index_of_mask[all ^ basis.mask[i]];
-    const table_entry w = right ? basis.product(i, k, true) : basis.product(k, i, true);
-    // w.coef is +-1 times the antiscalar; the complement is (1/w.coef) blade k = w.coef blade k.
-    out[i] = {w.coef, k};
-  }
-}
-template <algebra_descriptor A>
 [[nodiscard]] constexpr unary_table<A> make_complement_table(bool right) {
-  const flat_basis<A> basis{};
+  const flat_algebra<blade_count<A>>& f = flat<A>;
+  const int* const coef = right ? f.right_coef : f.left_coef;
+  const std::uint8_t* const index = right ? f.right_index : f.left_index;
   unary_table<A> t{};
-  fill_complement_table<A>(basis, right, t.data());
+  table_entry* const out = t.data();
+  for (std::size_t i = 0; i < blade_count<A>; ++i) out[i] = {coef[i], index[i]};
   return t;
 }
 
@@ -150,40 +203,14 @@ template <algebra_descriptor A>
   return t;
 }
 
-// De Morgan: left(op(right(a), right(b))), the anti-operation of the geometric (or, exterior =
-// true, the wedge) product, computed directly rather than from that product's table, which a
-// TU using only the antiproduct then never builds.
-template <algebra_descriptor A>
-[[nodiscard]] constexpr binary_table<A> make_anti_product_table(bool exterior) {
-  constexpr std::size_t nb = blade_count<A>;
-  const flat_basis<A> basis{};
-  table_entry r[nb], l[nb];
-  fill_complement_table<A>(basis, true, r);
-  fill_complement_table<A>(basis, false, l);
-  // operand i as its right complement: mask and sign (complement coefficient · named sign);
-  // the product's blade by mask back through the left complement
-  std::uint32_t cm[nb] = {};
-  int cs[nb] = {}, rs[nb] = {};
-  std::uint8_t ri[nb] = {};
-  for (std::size_t i = 0; i < nb; ++i) {
-    cm[i] = basis.mask[r[i].index];
-    cs[i] = r[i].coef * basis.sign[r[i].index];
-    rs[basis.mask[i]] = basis.sign[i] * l[i].coef;
-    ri[basis.mask[i]] = l[i].index;
-  }
-  binary_table<A> t{};
-  fill_products<nb>(cm, cs, cm, cs, basis.metric_of_mask, rs, ri, exterior, t.data());
-  return t;
-}
-
 // Reverse (sign by grade) and antireverse (sign by antigrade).
 template <algebra_descriptor A>
 [[nodiscard]] constexpr unary_table<A> make_reverse_table(bool anti) {
-  const flat_basis<A> basis{};
+  const std::uint32_t* const mask = flat<A>.mask;
   unary_table<A> t{};
   table_entry* const out = t.data();
   for (std::size_t i = 0; i < blade_count<A>; ++i) {
-    const int grade_i = std::popcount(basis.mask[i]);
+    const int grade_i = __builtin_popcount(mask[i]);
     const int g = anti ? static_cast<int>(A::dim) - grade_i : grade_i;
     out[i] = {((g * (g - 1) / 2) % 2) ? -1 : 1, static_cast<std::uint8_t>(i)};
   }
@@ -194,25 +221,12 @@ template <algebra_descriptor A>
 // Antimetric exomorphism (weight): by the product over the vectors it lacks. So G * antiG = det.
 template <algebra_descriptor A>
 [[nodiscard]] constexpr unary_table<A> make_metric_table(bool anti) {
-  const flat_basis<A> basis{};
+  const flat_algebra<blade_count<A>>& f = flat<A>;
   unary_table<A> t{};
   table_entry* const out = t.data();
-  constexpr std::uint32_t all = blade_count<A> - 1;
+  const std::uint32_t flip = anti ? static_cast<std::uint32_t>(blade_count<A> - 1) : 0u;
   for (std::size_t i = 0; i < blade_count<A>; ++i)
-    out[i] = {basis.metric_of_mask[anti ? all ^ basis.mask[i] : basis.mask[i]], static_cast<std::uint8_t>(i)};
-  return t;
-}
-
-// Dot (a^T G b, scalar) and antidot (a^T antiG b, antiscalar): only equal blades pair up.
-template <algebra_descriptor A>
-[[nodiscard]] constexpr binary_table<A> make_dot_table(bool anti) {
-  const auto metric = make_metric_table<A>(anti);
-  const table_entry* const g = metric.data();
-  binary_table<A> t{};
-  table_entry* const out = t.data();
-  const auto index = static_cast<std::uint8_t>(anti ? antiscalar_index<A> : scalar_index<A>);
-  for (std::size_t i = 0; i < blade_count<A>; ++i)
-    if (g[i].coef != 0) out[i * blade_count<A> + i] = {g[i].coef, index};
+    out[i] = {f.metric_of_mask[flip ^ f.mask[i]], static_cast<std::uint8_t>(i)};
   return t;
 }
 
@@ -222,31 +236,39 @@ RGA_END_NAMESPACE
 RGA_BEGIN_NAMESPACE
 
 // The operations, each a type naming its table. A binary op has binary_table<A> table<A>, a
-// unary op unary_table<A> table<A>. Users can add their own the same way.
+// unary op unary_table<A> table<A>. Users can add their own the same way (a table is all an
+// operation needs). The built-in binary ones also name their pair_rule, from which their tables
+// and, pair by pair for just the operands' blades, their product plans are computed.
 namespace ops {
 struct wedge {
+  static constexpr detail::pair_rule rule = detail::pair_rule::exterior;
   template <algebra_descriptor A>
-  static constexpr auto table = detail::make_product_table<A>(true);
+  static constexpr auto table = detail::make_rule_table<A>(rule);
 };
 struct geometric_product {
+  static constexpr detail::pair_rule rule = detail::pair_rule::geometric;
   template <algebra_descriptor A>
-  static constexpr auto table = detail::make_product_table<A>(false);
+  static constexpr auto table = detail::make_rule_table<A>(rule);
 };
 struct antiwedge {
+  static constexpr detail::pair_rule rule = detail::pair_rule::anti_exterior;
   template <algebra_descriptor A>
-  static constexpr auto table = detail::make_anti_product_table<A>(true);
+  static constexpr auto table = detail::make_rule_table<A>(rule);
 };
 struct geometric_antiproduct {
+  static constexpr detail::pair_rule rule = detail::pair_rule::anti_geometric;
   template <algebra_descriptor A>
-  static constexpr auto table = detail::make_anti_product_table<A>(false);
+  static constexpr auto table = detail::make_rule_table<A>(rule);
 };
 struct dot {
+  static constexpr detail::pair_rule rule = detail::pair_rule::dot;
   template <algebra_descriptor A>
-  static constexpr auto table = detail::make_dot_table<A>(false);
+  static constexpr auto table = detail::make_rule_table<A>(rule);
 };
 struct antidot {
+  static constexpr detail::pair_rule rule = detail::pair_rule::antidot;
   template <algebra_descriptor A>
-  static constexpr auto table = detail::make_dot_table<A>(true);
+  static constexpr auto table = detail::make_rule_table<A>(rule);
 };
 
 struct right_complement {
