@@ -26,20 +26,32 @@ using term = kernel_term;
 // A plan: the result shape, the operand blades that reach it, and its terms grouped by result
 // slot (positive terms first within a slot, so a slot starts with a product and never with a
 // negation unless all its terms are negative). Capacity: the number of operand blade pairs.
-template <std::size_t Cap>
-struct plan_data {
+// The fixed part is a base, so that the placement of the terms (place_terms, the larger part of
+// a plan's code) depends on the algebra's blade count only, not on the capacity: one
+// instantiation serves plans of every size (each function template instantiated costs g++ about
+// as much as evaluating a small plan, docs/compile_time.md).
+struct plan_head {
   shape_t shape = 0, needed_a = 0, needed_b = 0;
   std::size_t count = 0;
+};
+template <std::size_t Cap>
+struct plan_data : plan_head {
   term terms[Cap == 0 ? 1 : Cap] = {};
 };
+
+// The blades of a shape, ascending, into out; returns their count.
+constexpr std::size_t blades_in(shape_t s, std::uint8_t* out) {
+  std::size_t n = 0;
+  for (; s != 0; s &= s - 1) out[n++] = static_cast<std::uint8_t>(__builtin_ctzll(s));
+  return n;
+}
 
 // A plan from its non-zero entries (records as fill_pairs writes them: coef, the operands'
 // positions i and j in their lists ia and ib, the result blade), in the order the pairs were
 // visited, keeping only the result blades in keep: counted by result blade, then placed by slot.
-template <std::size_t Cap, std::size_t NB>
-[[nodiscard]] constexpr plan_data<Cap> plan_from_entries(const long long* rec, std::size_t n, const std::uint8_t* ia,
-                                                         const std::uint8_t* ib, bool binary, shape_t keep) {
-  plan_data<Cap> p{};
+template <std::size_t NB>
+constexpr void place_terms(const long long* rec, std::size_t n, const std::uint8_t* ia, const std::uint8_t* ib, bool binary,
+                           shape_t keep, plan_head& p, term* terms) {
   std::uint16_t positives[NB] = {}, totals[NB] = {};
   const bool keep_all = keep == ~shape_t{0};
   for (std::size_t k = 0; k < n; ++k) {
@@ -68,26 +80,24 @@ template <std::size_t Cap, std::size_t NB>
     if (!keep_all && !((keep >> index) & 1u)) continue;
     const std::uint16_t t = e > 0 ? next_positive[index]++ : next_negative[index]++;
     const std::uint32_t i = static_cast<std::uint32_t>((e >> 16) & 255), j = static_cast<std::uint32_t>((e >> 8) & 255);
-    p.terms[t] = {i, binary ? j : no_operand, slot[index], t == begin[index], entry_coef(e)};
+    terms[t] = {i, binary ? j : no_operand, slot[index], t == begin[index], entry_coef(e)};
     p.needed_a |= shape_t{1} << ia[i];
     if (binary) p.needed_b |= shape_t{1} << ib[j];
   }
-  return p;
 }
 
 // The plan of one product (binary) or unary map from its table (NB blades; a binary table has
 // rows of NB entries, a unary table one entry per blade) for operand shapes sa (and sb), keeping
-// only the result blades in keep: the path of the unary maps and of user operations. One
-// function for every plan of a capacity: the shapes are arguments, not template parameters, so a
-// new pair of shapes costs one constant evaluation and no instantiation. Written for the
-// compilers' constant evaluators: plain arrays (no operator[] calls), builtins for the bit scans.
+// only the result blades in keep: the path of the unary maps and of user operations. The shapes
+// are arguments, not template parameters, so a new pair of shapes costs one constant evaluation
+// and no instantiation. Written for the compilers' constant evaluators: plain arrays (no
+// operator[] calls), builtins for the bit scans.
 template <std::size_t Cap, std::size_t NB>
 [[nodiscard]] constexpr plan_data<Cap> compute_plan(const table_entry* table, const shape_t* rows, shape_t sa, shape_t sb, bool binary,
                                                     shape_t keep) {
   std::uint8_t ia[NB], ib[NB];
-  std::size_t na = 0, nb = 0;
-  for (shape_t x = sa; x != 0; x &= x - 1) ia[na++] = static_cast<std::uint8_t>(__builtin_ctzll(x));
-  for (shape_t y = sb; y != 0; y &= y - 1) ib[nb++] = static_cast<std::uint8_t>(__builtin_ctzll(y));
+  const std::size_t na = blades_in(sa, ia);
+  blades_in(sb, ib);
   long long rec[Cap == 0 ? 1 : Cap];
   std::size_t n = 0;
   for (std::size_t i = 0; i < na; ++i) {
@@ -107,7 +117,9 @@ template <std::size_t Cap, std::size_t NB>
       rec[n++] = e.coef * (1ll << 24) + at + j * 256 + e.index;
     }
   }
-  return plan_from_entries<Cap, NB>(rec, n, ia, ib, binary, keep);
+  plan_data<Cap> p{};
+  place_terms<NB>(rec, n, ia, ib, binary, keep, p, p.terms);
+  return p;
 }
 
 // The plan of a built-in binary operation for operand shapes sa, sb: the entries of just the pairs
@@ -118,12 +130,12 @@ template <std::size_t Cap, std::size_t NB>
 [[nodiscard]] constexpr plan_data<Cap> compute_rule_plan(const flat_algebra<NB>& f, pair_rule r, shape_t sa, shape_t sb,
                                                          shape_t keep) {
   std::uint8_t ia[NB], ib[NB];
-  std::size_t na = 0, nb = 0;
-  for (shape_t x = sa; x != 0; x &= x - 1) ia[na++] = static_cast<std::uint8_t>(__builtin_ctzll(x));
-  for (shape_t y = sb; y != 0; y &= y - 1) ib[nb++] = static_cast<std::uint8_t>(__builtin_ctzll(y));
+  const std::size_t na = blades_in(sa, ia), nb = blades_in(sb, ib);
   long long rec[Cap == 0 ? 1 : Cap];
   const std::size_t n = fill_pairs<NB>(f, r, ia, na, ib, nb, rec);
-  return plan_from_entries<Cap, NB>(rec, n, ia, ib, true, keep);
+  plan_data<Cap> p{};
+  place_terms<NB>(rec, n, ia, ib, true, keep, p, p.terms);
+  return p;
 }
 
 // For a binary table: rows[a] = the blades b with a non-zero product a (op) b, so that a plan
