@@ -50,12 +50,9 @@ struct flat_algebra {
   std::uint8_t index_of_mask[NB];   // canonical mask -> blade
   int metric_of_mask[NB];           // the product of the metric entries of a set of vectors
   int sign_of_mask[NB];             // sign[index_of_mask[m]]
-  // The complements: right(i) = right_coef[i] · blade right_index[i], left(i) likewise.
-  int right_coef[NB], left_coef[NB];
-  std::uint8_t right_index[NB], left_index[NB];
   // For the antiproducts (left(op(right a, right b))): operand i as its right complement (mask,
   // sign · complement coefficient), the product's canonical blade by mask back through the left
-  // complement (coefficient, blade).
+  // complement (coefficient, blade). The complement tables are read from these too.
   std::uint32_t anti_mask[NB];
   int anti_sign[NB], anti_sign_of_mask[NB];
   std::uint8_t anti_index_of_mask[NB];
@@ -85,13 +82,9 @@ template <algebra_descriptor A>
     const std::uint32_t m = f.mask[i], c = all ^ m;
     const std::uint8_t k = f.index_of_mask[c];
     const int s = f.sign[i] * f.sign[k] * antiscalar_sign;
-    f.right_coef[i] = s * reorder_sign(m, c);
-    f.left_coef[i] = s * reorder_sign(c, m);
-    f.right_index[i] = k;
-    f.left_index[i] = k;
     f.anti_mask[i] = c;
-    f.anti_sign[i] = f.right_coef[i] * f.sign[k];
-    f.anti_sign_of_mask[m] = f.sign[i] * f.left_coef[i];
+    f.anti_sign[i] = s * reorder_sign(m, c) * f.sign[k];      // right(i) · sign of blade k
+    f.anti_sign_of_mask[m] = f.sign[i] * s * reorder_sign(c, m);  // sign_i · left(i)
     f.anti_index_of_mask[m] = k;
   }
   return f;
@@ -179,12 +172,15 @@ template <algebra_descriptor A>
 // Complements: u ^ right(u) = antiscalar, left(u) ^ u = antiscalar.
 template <algebra_descriptor A>
 [[nodiscard]] constexpr unary_table<A> make_complement_table(bool right) {
+  // from the antiproducts' arrays: blade k = index_of_mask[anti_mask[i]], right(i) = anti_sign[i]
+  // · sign_k blade k, left(i) = sign_i · anti_sign_of_mask[mask_i] blade k (signs are +-1)
   const flat_algebra<blade_count<A>>& f = flat<A>;
-  const int* const coef = right ? f.right_coef : f.left_coef;
-  const std::uint8_t* const index = right ? f.right_index : f.left_index;
   unary_table<A> t{};
   table_entry* const out = t.data();
-  for (std::size_t i = 0; i < blade_count<A>; ++i) out[i] = {coef[i], index[i]};
+  for (std::size_t i = 0; i < blade_count<A>; ++i) {
+    const std::uint8_t k = f.index_of_mask[f.anti_mask[i]];
+    out[i] = {right ? f.anti_sign[i] * f.sign[k] : f.sign[i] * f.anti_sign_of_mask[f.mask[i]], k};
+  }
   return t;
 }
 
