@@ -42,27 +42,28 @@ inline void invalid_basis_name() {}
 
 [[nodiscard]] constexpr int grade_of(std::uint32_t mask) { return std::popcount(mask); }
 
-// Parses "1" or "e<digits>" into a blade of an n-dimensional algebra. (Reads the characters
-// through a pointer: in g++'s constant evaluator each member call is a call.)
-[[nodiscard]] constexpr blade_info parse_blade(name_view name, std::size_t n) {
+// Parses "1" or "e<digits>" into blade b of an n-dimensional algebra (written in place, through
+// pointers: in the compilers' constant evaluators each member call, std::array subscript and
+// aggregate copy is a step of its own, and every TU builds its algebra's basis).
+constexpr void parse_blade(name_view name, std::size_t n, blade_info& b) {
   const char* const s = name.data();
   const std::size_t size = name.size();
-  blade_info b;
   if (size >= max_name) invalid_basis_name();
-  for (std::size_t i = 0; i < size; ++i) b.name[i] = s[i];
-  if (size == 1 && s[0] == '1') return b;
+  char* const spelled = b.name.data();
+  for (std::size_t i = 0; i < size; ++i) spelled[i] = s[i];
+  if (size == 1 && s[0] == '1') return;
   if (size < 2 || s[0] != 'e') invalid_basis_name();
+  std::uint32_t mask = 0;
   int inversions = 0;
   for (std::size_t i = 1; i < size; ++i) {
     const int v = s[i] - '1';
     if (v < 0 || v >= static_cast<int>(n)) invalid_basis_name();
-    if (b.mask & (1u << v)) invalid_basis_name();  // repeated vector
-    for (std::size_t j = 1; j < i; ++j)
-      if (s[j] - '1' > v) ++inversions;
-    b.mask |= 1u << v;
+    if (mask & (1u << v)) invalid_basis_name();  // repeated vector
+    inversions += std::popcount(mask >> v);  // the vectors named before it with a larger index
+    mask |= 1u << v;
   }
+  b.mask = mask;
   b.sign = (inversions % 2) ? -1 : 1;
-  return b;
 }
 
 template <std::size_t N>
@@ -74,13 +75,18 @@ struct basis_table {
 
 template <std::size_t N>
 [[nodiscard]] constexpr basis_table<N> make_basis(const std::array<name_view, (std::size_t{1} << N)>& names) {
+  constexpr std::size_t size = basis_table<N>::size;
   basis_table<N> t;
-  std::array<bool, basis_table<N>::size> seen{};
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    t.blades[i] = parse_blade(names[i], N);
-    if (seen[t.blades[i].mask]) invalid_basis_name();  // two names for one blade
-    seen[t.blades[i].mask] = true;
-    t.index_of_mask[t.blades[i].mask] = static_cast<std::uint8_t>(i);
+  blade_info* const blades = t.blades.data();
+  std::uint8_t* const index = t.index_of_mask.data();
+  const name_view* const in = names.data();
+  bool seen[size] = {};
+  for (std::size_t i = 0; i < size; ++i) {
+    parse_blade(in[i], N, blades[i]);
+    const std::uint32_t m = blades[i].mask;
+    if (seen[m]) invalid_basis_name();  // two names for one blade
+    seen[m] = true;
+    index[m] = static_cast<std::uint8_t>(i);
   }
   return t;
 }

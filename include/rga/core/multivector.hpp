@@ -321,7 +321,24 @@ template <std::size_t Blade, value X>
 }
 
 // A blade constant: coefficient 1 (an int, so 2.0 * e41 is double and e41 ^ p takes p's scalar).
+// A type of its own, empty, with the one coefficient a constant: every TU of the 3D algebra makes
+// its 16 blade constants, and a basic_multivector per blade was 16 class instantiations with
+// their constructors (docs/compile_time.md).
 template <class Alg, std::size_t Blade>
-inline constexpr basic_multivector<Alg, int, shape_t{1} << Blade> basis_blade{std::array<int, 1>{1}};
+struct blade_constant {
+  static constexpr int coefficient = 1;
+};
+template <class Alg, std::size_t Blade>
+struct value_traits<blade_constant<Alg, Blade>> {
+  using algebra_type = Alg;
+  using scalar_type = int;
+  static constexpr shape_t shape = shape_t{1} << Blade;
+  template <std::size_t Slot>
+  [[nodiscard]] static constexpr const int& get(const blade_constant<Alg, Blade>&) {
+    return blade_constant<Alg, Blade>::coefficient;
+  }
+};
+template <class Alg, std::size_t Blade>
+inline constexpr blade_constant<Alg, Blade> basis_blade{};
 
 RGA_END_NAMESPACE

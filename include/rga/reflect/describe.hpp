@@ -132,10 +132,17 @@ template <class Alg, std::size_t N>
 // of named_layout.
 template <class Alg, std::size_t N>
 [[nodiscard]] constexpr shape_t shape_of_blades(const name_view* blades) {
+  // the blades by their vectors alone (named_layout checks the spelling where the type is used)
   shape_t s = 0;
   for (std::size_t k = 0; k < N; ++k) {
-    const int b = blade_index<Alg>(blades[k]);
-    if (b >= 0) s |= shape_t{1} << b;
+    const char* const c = blades[k].data();
+    const std::size_t n = blades[k].size();
+    std::uint32_t mask = 0;
+    for (std::size_t i = 1; i < n; ++i) {
+      const int v = c[i] - '1';
+      mask |= v >= 0 && v < static_cast<int>(Alg::dim) ? 1u << v : blade_count<Alg>;  // a bad name: no blade
+    }
+    if (mask < blade_count<Alg>) s |= shape_t{1} << Alg::basis.index_of_mask[mask];
   }
   return s;
 }
