@@ -13,7 +13,6 @@
 // those kinds in two stages (rigid3/two_stage.hpp), whose lane rendering the same rule takes.
 #pragma once
 
-#include <cstring>
 #include <type_traits>
 
 #include "../core/config.hpp"
@@ -38,18 +37,19 @@ struct lane4 {
 };
 
 // The bytes of x from byte Offset on as one register V, and back: every load and store of the
-// kernels below (a memcpy, which compilers turn into one unaligned vector load or store).
+// kernels below (a memcpy, which compilers turn into one unaligned vector load or store; the
+// builtin, as in core/packed_kernel.hpp: <cstring> costs every TU 0.01 G instructions to parse).
 template <class V, std::size_t Offset = 0, class X>
 [[nodiscard]] RGA_ALWAYS_INLINE V load_lanes(const X& x) {
   static_assert(Offset + sizeof(V) <= sizeof(X) && std::is_standard_layout_v<X>);
   V v;
-  std::memcpy(&v, reinterpret_cast<const char*>(&x) + Offset, sizeof v);
+  __builtin_memcpy(&v, reinterpret_cast<const char*>(&x) + Offset, sizeof v);
   return v;
 }
 template <std::size_t Offset = 0, class X, class V>
 RGA_ALWAYS_INLINE void store_lanes(X& x, const V& v) {
   static_assert(Offset + sizeof(V) <= sizeof(X) && std::is_standard_layout_v<X>);
-  std::memcpy(reinterpret_cast<char*>(static_cast<void*>(&x)) + Offset, &v, sizeof v);
+  __builtin_memcpy(reinterpret_cast<char*>(static_cast<void*>(&x)) + Offset, &v, sizeof v);
 }
 
 // The lanes permuted; every shuffle here has one source and keeps lane 3 or broadcasts.
