@@ -33,6 +33,7 @@
 #include <tuple>
 #include <type_traits>
 
+#include "../core/bits.hpp"
 #include "../core/precondition.hpp"
 #include "../core/products.hpp"
 #include "../expr/sandwich.hpp"
@@ -213,8 +214,8 @@ struct point_adapter {
   using T = typename D::scalar_type;
   static constexpr std::size_t n = D::names.size();
   static constexpr shape_t projective = vector_blades<Alg>(true);
-  static_assert(std::popcount(projective) == 1, "rga: RGA_ADAPT_POINT needs an algebra with one projective vector");
-  static constexpr std::size_t w_blade = static_cast<std::size_t>(std::countr_zero(projective));
+  static_assert(detail::popcount(projective) == 1, "rga: RGA_ADAPT_POINT needs an algebra with one projective vector");
+  static constexpr std::size_t w_blade = static_cast<std::size_t>(detail::countr_zero(projective));
   static constexpr std::array<int, n> blade_of_member = [] {
     std::array<int, n> b{};
     for (std::size_t k = 0; k < n; ++k) b[k] = blade_index<Alg>(D::blades[k]);
@@ -229,7 +230,7 @@ struct point_adapter {
   static_assert([] {
     for (int b : blade_of_member)
       if (b < 0 || b == static_cast<int>(w_blade)) return false;
-    return std::popcount(shape) == static_cast<int>(n) + 1;
+    return detail::popcount(shape) == static_cast<int>(n) + 1;
   }(), "rga: RGA_ADAPT_POINT takes distinct blades of the algebra other than the projective one (w = 1 is implied)");
   using R = result_type_t<Alg, T, shape>;
 

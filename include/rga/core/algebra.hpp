@@ -9,7 +9,7 @@
 #include "name.hpp"
 
 #include <array>
-#include <bit>
+#include "bits.hpp"
 #include <cstddef>
 #include <cstdint>
 #include <concepts>
@@ -40,7 +40,7 @@ struct blade_info {
 // Thrown (and so a compile error) when a name list is not a valid basis.
 inline void invalid_basis_name() {}
 
-[[nodiscard]] constexpr int grade_of(std::uint32_t mask) { return std::popcount(mask); }
+[[nodiscard]] constexpr int grade_of(std::uint32_t mask) { return detail::popcount(mask); }
 
 // Parses "1" or "e<digits>" into blade b of an n-dimensional algebra (written in place, through
 // pointers: in the compilers' constant evaluators each member call, std::array subscript and
@@ -59,7 +59,7 @@ constexpr void parse_blade(name_view name, std::size_t n, blade_info& b) {
     const int v = s[i] - '1';
     if (v < 0 || v >= static_cast<int>(n)) invalid_basis_name();
     if (mask & (1u << v)) invalid_basis_name();  // repeated vector
-    inversions += std::popcount(mask >> v);  // the vectors named before it with a larger index
+    inversions += detail::popcount(mask >> v);  // the vectors named before it with a larger index
     mask |= 1u << v;
   }
   b.mask = mask;

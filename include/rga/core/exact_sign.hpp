@@ -12,7 +12,7 @@
 
 #include "config.hpp"
 
-#include <bit>
+#include "bits.hpp"
 #include <cstddef>
 #include <cstdint>
 
@@ -38,7 +38,7 @@ struct dyadic {  // no default member initializers: arrays of it are not zero-fi
     e = biased - 1075;
   }
   if (m == 0) return {0, 0, false};
-  const int tz = std::countr_zero(m);
+  const int tz = detail::countr_zero(m);
   return {m >> tz, e + tz, (bits >> 63) != 0};
 }
 

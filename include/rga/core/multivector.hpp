@@ -2,7 +2,7 @@
 #pragma once
 
 #include <array>
-#include <bit>
+#include "bits.hpp"
 #include <cstddef>
 #include <utility>
 
@@ -234,7 +234,7 @@ struct blade_index_list {
 template <std::size_t N>
 [[nodiscard]] constexpr blade_index_list<N> make_blade_index_list(shape_t s) {
   blade_index_list<N> r{};
-  for (std::size_t k = 0; s != 0; ++k, s &= s - 1) r.b[k] = static_cast<std::uint8_t>(std::countr_zero(s));
+  for (std::size_t k = 0; s != 0; ++k, s &= s - 1) r.b[k] = static_cast<std::uint8_t>(detail::countr_zero(s));
   return r;
 }
 // (A direct call, not a lambda: g++ evaluates a lambda initializer about twice, docs/compile_time.md.)

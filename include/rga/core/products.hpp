@@ -8,6 +8,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "bits.hpp"
 #include "kernel.hpp"
 #include "lane_kernel.hpp"
 #include "multivector.hpp"
@@ -42,7 +43,7 @@ struct plan_data : plan_head {
 // The blades of a shape, ascending, into out; returns their count.
 constexpr std::size_t blades_in(shape_t s, std::uint8_t* out) {
   std::size_t n = 0;
-  for (; s != 0; s &= s - 1) out[n++] = static_cast<std::uint8_t>(__builtin_ctzll(s));
+  for (; s != 0; s &= s - 1) out[n++] = static_cast<std::uint8_t>(detail::countr_zero(s));
   return n;
 }
 
@@ -111,8 +112,8 @@ template <std::size_t Cap, std::size_t NB>
     // The blades b of sb whose product with a is non-zero (rows[a], from the table). No helper
     // lambda: a call is a step of the evaluator.
     for (shape_t y = rows[a] & sb; y != 0; y &= y - 1) {
-      const std::size_t b = static_cast<std::size_t>(__builtin_ctzll(y));
-      const long long j = __builtin_popcountll(sb & ((shape_t{2} << b) - 1)) - 1;
+      const std::size_t b = static_cast<std::size_t>(detail::countr_zero(y));
+      const long long j = detail::popcount(sb & ((shape_t{2} << b) - 1)) - 1;
       const table_entry e = table[a * NB + b];
       rec[n++] = e.coef * (1ll << 24) + at + j * 256 + e.index;
     }

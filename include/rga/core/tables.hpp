@@ -4,7 +4,7 @@
 // non-unit metrics scale products; coef == 0 means the product vanishes.
 #pragma once
 
-#include <bit>
+#include "bits.hpp"
 
 #include "algebra.hpp"
 

@@ -6,6 +6,7 @@
 #include <concepts>
 #include <type_traits>
 
+#include "bits.hpp"
 #include "algebra.hpp"
 
 RGA_BEGIN_NAMESPACE
@@ -37,7 +38,7 @@ template <std::size_t Slot, value X>
 }
 
 // The number of coefficients a shape stores, and the storage slot of a blade in it.
-[[nodiscard]] constexpr std::size_t shape_size(shape_t s) { return static_cast<std::size_t>(std::popcount(s)); }
+[[nodiscard]] constexpr std::size_t shape_size(shape_t s) { return static_cast<std::size_t>(detail::popcount(s)); }
 [[nodiscard]] constexpr std::size_t slot_of(shape_t s, std::size_t blade) {
   return shape_size(s & ((shape_t{1} << blade) - 1));
 }

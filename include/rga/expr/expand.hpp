@@ -12,7 +12,7 @@
 #pragma once
 
 #include <array>
-#include <bit>
+#include "../core/bits.hpp"
 #include <cstdint>
 #include <tuple>
 
@@ -124,7 +124,7 @@ struct expand<binary_node<Op, L, R>> {
     for (std::size_t a = 0; a < nb; ++a) {
       if (l[a] == 0) continue;
       for (shape_t y = rows[a] & rs; y != 0; y &= y - 1) {
-        const std::size_t b = static_cast<std::size_t>(std::countr_zero(y));
+        const std::size_t b = static_cast<std::size_t>(detail::countr_zero(y));
         const table_entry e = table[a * nb + b];
         out[e.index] = saturated(out[e.index] + saturated_product(l[a], r[b]));
       }
@@ -146,17 +146,17 @@ struct expand<binary_node<Op, L, R>> {
     }
     std::size_t raw = 0;
     for (shape_t x = ls; x != 0; x &= x - 1) {
-      const std::size_t a = static_cast<std::size_t>(std::countr_zero(x));
+      const std::size_t a = static_cast<std::size_t>(detail::countr_zero(x));
       for (shape_t y = rows[a] & rs; y != 0; y &= y - 1) {
-        const std::size_t b = static_cast<std::size_t>(std::countr_zero(y));
+        const std::size_t b = static_cast<std::size_t>(detail::countr_zero(y));
         raw += std::size_t(lb[a + 1] - lb[a]) * std::size_t(rb[b + 1] - rb[b]);
       }
     }
     term_accumulator acc(raw);
     for (shape_t x = ls; x != 0; x &= x - 1) {
-      const std::size_t a = static_cast<std::size_t>(std::countr_zero(x));
+      const std::size_t a = static_cast<std::size_t>(detail::countr_zero(x));
       for (shape_t y = rows[a] & rs; y != 0; y &= y - 1) {
-        const std::size_t b = static_cast<std::size_t>(std::countr_zero(y));
+        const std::size_t b = static_cast<std::size_t>(detail::countr_zero(y));
         const table_entry e = table[a * nb + b];
         for (std::uint32_t i = lb[a]; i < lb[a + 1]; ++i) {
           const monomial x = lt[i].key;

@@ -30,6 +30,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "../core/bits.hpp"
 #include "../core/kernel.hpp"
 #include "../core/lane_kernel.hpp"
 #include "../core/multivector.hpp"
@@ -212,7 +213,7 @@ struct fuse_plan {
       keys = buffer<monomial>(n, uninitialized);  // read only where index is non-zero
       index = buffer<std::uint32_t>(n);
       mask = n - 1;
-      shift = 64 - std::countr_zero(n);
+      shift = 64 - detail::countr_zero(n);
     }
 
     [[nodiscard]] constexpr std::uint32_t node_of(monomial m) {

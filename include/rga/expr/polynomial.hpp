@@ -22,7 +22,7 @@
 
 #include "../core/config.hpp"
 
-#include <bit>
+#include "../core/bits.hpp"
 #include <cstddef>
 #include <cstdint>
 
@@ -34,7 +34,7 @@ inline constexpr std::size_t max_variables = 255;
 using monomial = std::uint64_t;
 
 [[nodiscard]] constexpr std::size_t degree_of(monomial m) {
-  return m == 0 ? 0 : 8 - static_cast<std::size_t>(std::countr_zero(m)) / 8;
+  return m == 0 ? 0 : 8 - static_cast<std::size_t>(detail::countr_zero(m)) / 8;
 }
 [[nodiscard]] constexpr monomial variable_monomial(std::size_t v) { return static_cast<monomial>(v) << 56; }
 // The i-th smallest variable of m (i < degree_of(m)).
@@ -126,7 +126,7 @@ class term_accumulator {
   constexpr explicit term_accumulator(std::size_t expected) : order_(expected, uninitialized) {
     std::size_t size = 16;
     while (size < expected + expected / 2) size *= 2;  // load at most 2/3
-    shift_ = 64 - std::countr_zero(size);
+    shift_ = 64 - detail::countr_zero(size);
     mask_ = size - 1;
     table_ = buffer<entry>(size);
   }

@@ -23,7 +23,7 @@
 #pragma once
 
 #include <array>
-#include <bit>
+#include "../core/bits.hpp"
 #include <cfloat>
 #include <cstddef>
 #include <cstdint>
