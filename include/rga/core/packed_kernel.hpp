@@ -48,6 +48,7 @@
 #include "kernel.hpp"
 #include "lane_kernel.hpp"
 #include "lanes.hpp"
+#include "multivector.hpp"
 
 RGA_BEGIN_NAMESPACE
 
@@ -528,7 +529,7 @@ struct packed_kernel {
   }();
 };
 
-// Register R of an operand from its positions (SlotAt: position to slot).
+// Register R of an operand from its slots (SlotAt: position to slot; +0 in a lane without one).
 template <class K, const auto& SlotAt, std::size_t R, class P, std::size_t... I>
 RGA_ALWAYS_INLINE typename K::V positioned_register(const P& p, std::index_sequence<I...>) {
   using V = typename K::V;
@@ -542,156 +543,213 @@ RGA_ALWAYS_INLINE void load_positioned(typename K::V* regs, const P& p, std::ind
   ((regs[R] = positioned_register<K, SlotAt, R>(p, std::make_index_sequence<K::W>{})), ...);
 }
 
-// Operand register r (a's of multiply c: idx = c.ai, or b's) through its shuffle, the identity read
-// as it is. Written out in packed_column_emit's body, not as a function per multiply and operand:
-// each function the kernel instantiates is gimplified, inlined and optimized away (24 of them in
-// the motor product, docs/compile_time.md).
-#define RGA_DETAIL_PACKED_OPERAND(x, r, reg, same, idx)                                                         \
-  typename K::V x;                                                                                            \
-  if constexpr (same) {                                                                                       \
-    x = r[reg];                                                                                               \
-  } else if constexpr (one_source_of_wide_doubles<K>(true, idx)) {                                            \
-    typename K::V y = r[reg];                                                                                 \
-    keep_register(y); /* a second source the compiler cannot see is the first (see lanes.hpp) */              \
-    x = __builtin_shufflevector(r[reg], y, (idx[I] + (I % 2 == 1 ? static_cast<int>(K::W) : 0))...);          \
-    keep_shuffle(x);                                                                                          \
-  } else {                                                                                                    \
-    x = __builtin_shufflevector(r[reg], zero, idx[I]...);                                                     \
-    keep_shuffle(x);                                                                                          \
-  }
+// The sizes packed_emit folds over, as index sequences: the operands' registers, the multiplies,
+// the partial sums, the lanes.
+template <class RA, class RB, class C, class P, class I>
+struct packed_shape {};
+template <class K, std::size_t C>
+inline constexpr const packed_column<K::W>& packed_col = K::lp.cols[C];
+template <class K, std::size_t P>
+inline constexpr const packed_part<K::W>& packed_sum = K::lp.part[P];
+template <class K>
+using packed_emit_shape =
+    packed_shape<std::make_index_sequence<K::a_regs>, std::make_index_sequence<K::b_regs>,
+                 std::make_index_sequence<K::lp.columns>, std::make_index_sequence<K::lp.parts>,
+                 std::make_index_sequence<K::W>>;
 
-// The product of multiply c into its partial sum: a lane without a term masked to +0, then
-// started, subtracted or added (both emitters below).
-#define RGA_DETAIL_PACKED_ACCUMULATE(prod)                                                                      \
-  if constexpr (c.masked) prod = (V)((M)prod & M{(c.coef[I] == 0 ? 0 : -1)...});                              \
-  if constexpr (c.starts)                                                                                     \
-    part[c.part] = prod;                                                                                      \
-  else if constexpr (c.sub)                                                                                   \
-    part[c.part] = part[c.part] - prod;                                                                       \
-  else                                                                                                        \
-    part[c.part] = part[c.part] + prod;
-
-#if defined(__AVX__)
-// Multiply C into its partial sum: a's shuffle (its sign flips xored in: the compiler makes each
-// signed shuffle once), times b's shuffle or b's lane broadcast from memory (SlotAtB: b's
-// position to slot; bp: b's scalars).
-template <class K, const auto& SlotAtB, std::size_t C, class BP, std::size_t... I>
-RGA_ALWAYS_INLINE void packed_column_emit(typename K::V* part, const typename K::V* a, const typename K::V* b,
-                                          const BP& bp, const typename K::V& zero, std::index_sequence<I...>) {
-  using V = typename K::V;
-  using M = typename K::M;
-  using T = std::remove_cvref_t<decltype(zero[0])>;
-  using S = std::remove_cvref_t<decltype(M{}[0])>;
-  constexpr packed_column<K::W> c = K::lp.cols[C];
-  constexpr int ia[] = {c.ai[I]...}, ib[] = {c.bi[I]...};
-  RGA_DETAIL_PACKED_OPERAND(x, a, c.ra, c.a_same, ia)
-  if constexpr (c.a_flips != 0) {
-    constexpr S sign_bit = S(std::make_unsigned_t<S>(1) << (8 * sizeof(S) - 1));
-    x = (V)((M)x ^ M{((c.a_flips >> I & 1u) != 0 ? sign_bit : S(0))...});
-  }
-  // a swapped multiply computes its lanes in the other half (coef in lane l ^ W/2)
-  if constexpr (c.coef_vec) x = x * V{T(c.coef[c.swap ? I ^ (K::W / 2) : I])...};
-  V bv;
-  if constexpr (c.b_bcast) {
-    constexpr std::uint32_t slot = SlotAtB[c.rb * K::W + static_cast<std::size_t>(c.bi[0])];
-    const T s = slot != no_operand ? T(*operand_ptr(bp, slot)) : T(0);
-    bv = V{((void)I, s)...};
-  } else {
-    RGA_DETAIL_PACKED_OPERAND(xb, b, c.rb, c.b_same, ib)
-    bv = xb;
-  }
-  V prod = x * bv;
-  RGA_DETAIL_PACKED_ACCUMULATE(prod)
-}
-template <class K, const auto& SlotAtB, class BP, std::size_t... C>
-RGA_ALWAYS_INLINE void packed_columns(typename K::V* part, const typename K::V* a, const typename K::V* b, const BP& bp,
-                                      std::index_sequence<C...>) {
-  const typename K::V zero{};
-  (packed_column_emit<K, SlotAtB, C>(part, a, b, bp, zero, std::make_index_sequence<K::W>{}), ...);
-}
-#else
-// Multiply C into its partial sum (without AVX: no broadcasts from memory and no signed shuffles,
-// way 4 is not planned; the narrower signature: compile time).
-template <class K, std::size_t C, std::size_t... I>
-RGA_ALWAYS_INLINE void packed_column_emit(typename K::V* part, const typename K::V* a, const typename K::V* b,
-                                          const typename K::V& zero, std::index_sequence<I...>) {
-  using V = typename K::V;
-  using M = typename K::M;
-  using T = std::remove_cvref_t<decltype(zero[0])>;
-  constexpr packed_column<K::W> c = K::lp.cols[C];
-  constexpr int ia[] = {c.ai[I]...}, ib[] = {c.bi[I]...};
-  RGA_DETAIL_PACKED_OPERAND(x, a, c.ra, c.a_same, ia)
-  RGA_DETAIL_PACKED_OPERAND(xb, b, c.rb, c.b_same, ib)
-  if constexpr (c.coef_vec) x = x * V{T(c.coef[I])...};
-  V prod = x * xb;
-  RGA_DETAIL_PACKED_ACCUMULATE(prod)
-}
-template <class K, std::size_t... C>
-RGA_ALWAYS_INLINE void packed_columns(typename K::V* part, const typename K::V* a, const typename K::V* b,
-                                      std::index_sequence<C...>) {
-  const typename K::V zero{};
-  (packed_column_emit<K, C>(part, a, b, zero, std::make_index_sequence<K::W>{}), ...);
-}
-#endif
-#undef RGA_DETAIL_PACKED_OPERAND
-#undef RGA_DETAIL_PACKED_ACCUMULATE
-
-// Partial sum P into its result register: its sign flips (an xor), then the add.
-template <class K, std::size_t P, std::size_t... I>
-RGA_ALWAYS_INLINE void combine_part(typename K::V* acc, const typename K::V* part, std::index_sequence<I...>) {
-  using V = typename K::V;
-  using M = typename K::M;
-  using S = std::remove_cvref_t<decltype(M{}[0])>;
-  constexpr packed_part<K::W> x = K::lp.part[P];
-  constexpr S sign_bit = S(std::make_unsigned_t<S>(1) << (8 * sizeof(S) - 1));
-  V v = part[P];
-  if constexpr (x.swap) {
-    // the halves exchanged, +0 where the sum has no term (the lanes of the half it was computed in)
-    constexpr bool live[] = {(x.live >> I & 1u) != 0 ...};
-    const V z{};
-    v = __builtin_shufflevector(v, z, (live[I] ? static_cast<int>(I ^ (K::W / 2)) : static_cast<int>(K::W + I))...);
-  }
-  if constexpr (x.flip_any) v = (V)((M)v ^ M{(x.flip[I] ? sign_bit : S(0))...});
-  if constexpr (x.first_of_reg)
-    acc[x.reg] = v;
+// An operand given as slot pointers (slot_pointers) or a pointer to contiguous scalars, not as
+// the value itself; the slots of x (x itself, or its slot_pointers).
+template <class X>
+inline constexpr bool packed_slot_source = std::is_pointer_v<X> || requires(const X& x) { x.p[0]; };
+template <class X>
+RGA_ALWAYS_INLINE constexpr decltype(auto) packed_source(const X& x) {
+  if constexpr (packed_slot_source<X>)
+    return (x);
   else
-    acc[x.reg] = acc[x.reg] + v;
-}
-template <class K, std::size_t... P>
-RGA_ALWAYS_INLINE void combine_parts(typename K::V* acc, const typename K::V* part, std::index_sequence<P...>) {
-  (combine_part<K, P>(acc, part, std::make_index_sequence<K::W>{}), ...);
+    return slot_pointers(x);
 }
 
-template <class V2, class V, std::size_t... I>
-RGA_ALWAYS_INLINE V2 join_registers(const V& lo, const V& hi, std::index_sequence<I...>) {
-  return __builtin_shufflevector(lo, hi, static_cast<int>(I)...);
+// The plan's lane patterns as constants, per multiply C (or partial sum): a shuffle as a code of
+// 8 bits per lane (lo: lanes 0-7, hi: 8-15), so that packed_emit names a shuffle by two numbers
+// and one function serves every multiply with the same shuffle; the masks and coefficient vectors
+// as vector constants (evaluated, never emitted).
+enum class packed_lanes { a, b, a_wide, b_wide, swap };
+template <class K>
+[[nodiscard]] constexpr std::uint64_t packed_code(packed_lanes what, std::size_t i, bool hi) {
+  constexpr std::size_t W = K::W;
+  std::uint64_t r = 0;
+  for (std::size_t l = hi ? 8 : 0; l < W && l < (hi ? 16u : 8u); ++l) {
+    std::size_t x = 0;
+    if (what == packed_lanes::swap)
+      x = (K::lp.part[i].live >> l & 1u) != 0 ? l ^ (W / 2) : W + l;
+    else
+      x = static_cast<std::size_t>(what == packed_lanes::a || what == packed_lanes::a_wide ? K::lp.cols[i].ai[l]
+                                                                                          : K::lp.cols[i].bi[l]) +
+          ((what == packed_lanes::a_wide || what == packed_lanes::b_wide) && l % 2 == 1 ? W : 0);
+    r |= std::uint64_t(x) << (8 * (l % 8));
+  }
+  return r;
 }
+template <class K, packed_lanes What, std::size_t N>
+inline constexpr std::uint64_t packed_lo = packed_code<K>(What, N, false);
+template <class K, packed_lanes What, std::size_t N>
+inline constexpr std::uint64_t packed_hi = K::W > 8 ? packed_code<K>(What, N, true) : 0;
+// 0: multiply C's mask (a lane without a term), 1: its sign flips on a's shuffle, 2: partial sum
+// C's sign flips
+template <class K, std::size_t... I>
+[[nodiscard]] constexpr typename K::M packed_bits(int what, std::size_t c, std::index_sequence<I...>) {
+  using M = typename K::M;
+  using S = std::remove_cvref_t<decltype(M{}[0])>;
+  constexpr S sign_bit = S(std::make_unsigned_t<S>(1) << (8 * sizeof(S) - 1));
+  if (what == 0) return M{(K::lp.cols[c].coef[I] == 0 ? S(0) : S(-1))...};
+  if (what == 1) return M{((K::lp.cols[c].a_flips >> I & 1u) != 0 ? sign_bit : S(0))...};
+  return M{(K::lp.part[c].flip[I] ? sign_bit : S(0))...};
+}
+template <class K, int What, std::size_t C>
+inline constexpr typename K::M packed_bits_of =
+    (What == 0 ? K::lp.cols[C].masked : What == 1 ? K::lp.cols[C].a_flips != 0 : K::lp.part[C].flip_any)
+        ? packed_bits<K>(What, C, std::make_index_sequence<K::W>{})
+        : typename K::M{};  // (not read: no constant evaluated)
+// multiply C's coefficient vector (a swapped multiply computes its lanes in the other half: the
+// coefficient of lane l ^ W/2)
+template <class K, std::size_t... I>
+[[nodiscard]] constexpr typename K::V packed_coefs(std::size_t c, std::index_sequence<I...>) {
+  using T = std::remove_cvref_t<decltype(typename K::V{}[0])>;
+  return typename K::V{T(K::lp.cols[c].coef[K::lp.cols[c].swap ? I ^ (K::W / 2) : I])...};
+}
+template <class K, std::size_t C>
+inline constexpr typename K::V packed_coefs_of =
+    K::lp.cols[C].coef_vec ? packed_coefs<K>(C, std::make_index_sequence<K::W>{}) : typename K::V{};
 
-// The packed back end: K's kernel from operands a and b (slot_pointers, or pointers to
-// contiguous scalars) into the NOut scalars at dst in position order (for a named result type
-// whose positions are its memory order, dst is the object itself and each register one store).
-template <class K, class APos, class BPos, std::size_t NOut, std::size_t NA, std::size_t NB, class A, class B>
-RGA_ALWAYS_INLINE void packed_emit(void* dst, const A& a, const B& b) {
-  using V = typename K::V;
-  V ra[K::a_regs], rb[K::b_regs], acc[K::out_regs], part[K::lp.parts];
-  load_positioned<K, K::template slot_at<APos, NA>>(ra, a, std::make_index_sequence<K::a_regs>{});
-  load_positioned<K, K::template slot_at<BPos, NB>>(rb, b, std::make_index_sequence<K::b_regs>{});
-#if defined(__AVX__)
-  packed_columns<K, K::template slot_at<BPos, NB>>(part, ra, rb, b, std::make_index_sequence<K::lp.columns>{});
-#else
-  packed_columns<K>(part, ra, rb, std::make_index_sequence<K::lp.columns>{});
+// The shuffle of codes Lo, Hi of a and b (kept as written: keep_shuffle).
+template <std::uint64_t Lo, std::uint64_t Hi, class V, std::size_t... I>
+RGA_ALWAYS_INLINE V packed_shuffle(const V& a, const V& b, std::index_sequence<I...>) {
+  V x = __builtin_shufflevector(a, b, static_cast<int>(((I < 8 ? Lo : Hi) >> (8 * (I % 8))) & 255u)...);
+#if defined(__GNUC__) && !defined(__clang__) && defined(__AVX512F__)
+  keep_shuffle(x);
 #endif
-  combine_parts<K>(acc, part, std::make_index_sequence<K::lp.parts>{});
+  return x;
+}
+
+// Operand register r[reg] of multiply C through its shuffle (What: a or b), the identity read as
+// it is; with AVX-512 (g++) a one-source shuffle of 8 doubles has two sources (lane_kernel.hpp).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__AVX512F__)
+template <class V>
+RGA_ALWAYS_INLINE V kept_register(V v) {
+  keep_register(v);
+  return v;
+}
+#define RGA_DETAIL_PACKED_OPERAND(r, reg, same, idx, what)                                                     \
+  (same ? r[reg]                                                                                             \
+   : one_source_of_wide_doubles<K>(true, idx)                                                                \
+       ? packed_shuffle<packed_lo<K, packed_lanes::what##_wide, C>, packed_hi<K, packed_lanes::what##_wide, C>>( \
+             r[reg], kept_register(r[reg]), lanes)                                                           \
+       : packed_shuffle<packed_lo<K, packed_lanes::what, C>, packed_hi<K, packed_lanes::what, C>>(r[reg], zero, lanes))
+#else
+#define RGA_DETAIL_PACKED_OPERAND(r, reg, same, idx, what)                                                     \
+  (same ? r[reg]                                                                                             \
+        : packed_shuffle<packed_lo<K, packed_lanes::what, C>, packed_hi<K, packed_lanes::what, C>>(r[reg], zero, lanes))
+#endif
+
+// The packed back end: K's kernel from operands a and b into the NOut scalars at dst in position
+// order (for a named result type whose positions are its memory order, dst is the object itself
+// and each register one store). An operand is the value itself (each register one load where its
+// positions are its memory order, APos::direct), its slot_pointers, or a pointer to contiguous
+// scalars. One function: the multiplies and the partial sums are folds over the plan's constant
+// entries with constant conditions, not a function per multiply or sum (each function a kernel
+// instantiates is gimplified and optimized before it is inlined away: compile time,
+// docs/compile_time.md); a shuffle is a function per distinct shuffle. Per multiply, as
+// packed_eval: a's shuffle, its sign flips xored in (shared: the compiler makes each signed
+// shuffle once), times the coefficient vector, times b's shuffle or b's lane broadcast from
+// memory, a lane without a term masked to +0, into its partial sum; per partial sum its halves
+// exchanged (way 4, +0 where it has no term), its sign flips, the add into its result register.
+template <class K, class APos, class BPos, std::size_t NOut, std::size_t NA, std::size_t NB, class A, class B,
+          std::size_t... RA, std::size_t... RB, std::size_t... C, std::size_t... P, std::size_t... I>
+RGA_ALWAYS_INLINE void packed_emit(void* dst, const A& a, const B& b,
+                                   packed_shape<std::index_sequence<RA...>, std::index_sequence<RB...>,
+                                                std::index_sequence<C...>, std::index_sequence<P...>,
+                                                std::index_sequence<I...>>) {
+  using V = typename K::V;
+  using M = typename K::M;
+  using T = std::remove_cvref_t<decltype(V{}[0])>;
+  constexpr std::size_t W = K::W;
+  constexpr std::index_sequence<I...> lanes{};
+  constexpr bool a_memory = !packed_slot_source<A> && APos::direct, b_memory = !packed_slot_source<B> && BPos::direct;
+  V ra[K::a_regs], rb[K::b_regs], acc[K::out_regs], part[K::lp.parts];
+  // the operands' registers: one load each where the positions are the memory order (the bytes
+  // past the value's end +0), else lane by lane from the slots
+#define RGA_DETAIL_PACKED_LOAD(r, R, x, n)                                                                     \
+  ((r[R] = V{},                                                                                                \
+    __builtin_memcpy(&r[R], static_cast<const unsigned char*>(static_cast<const void*>(&x)) + R * sizeof(V),  \
+                     (R * W + W <= n ? W : n - R * W) * sizeof(T)),                                           \
+    keep_register(r[R])),                                                                                     \
+   ...)
+  if constexpr (a_memory) {
+    RGA_DETAIL_PACKED_LOAD(ra, RA, a, NA);
+  } else {
+    const auto& pa = packed_source(a);
+    ((ra[RA] = positioned_register<K, K::template slot_at<APos, NA>, RA>(pa, lanes)), ...);
+  }
+  if constexpr (b_memory) {
+    RGA_DETAIL_PACKED_LOAD(rb, RB, b, NB);
+  } else {
+    const auto& pb = packed_source(b);
+    ((rb[RB] = positioned_register<K, K::template slot_at<BPos, NB>, RB>(pb, lanes)), ...);
+  }
+#undef RGA_DETAIL_PACKED_LOAD
+  const V zero{};
+  V x, y;
+#if defined(__AVX__)
+  // b's lane broadcast from memory (way 4): the scalar at its position
+  T s = T(0);
+#define RGA_DETAIL_PACKED_B(c)                                                                                 \
+  (c.b_bcast ? (b_memory ? (void)__builtin_memcpy(&s,                                                          \
+                                                  static_cast<const unsigned char*>(static_cast<const void*>(&b)) + \
+                                                      (c.rb * W + static_cast<std::size_t>(c.bi[0])) * sizeof(T), \
+                                                  sizeof(T))                                                 \
+                         : (void)(s = T(*operand_ptr(packed_source(b), K::template slot_at<BPos, NB>[c.rb * W + static_cast<std::size_t>(c.bi[0])])))) \
+             : (void)0),                                                                                     \
+      y = c.b_bcast ? V{((void)I, s)...} : RGA_DETAIL_PACKED_OPERAND(rb, c.rb, c.b_same, c.bi, b)
+#define RGA_DETAIL_PACKED_FLIPS(c) x = c.a_flips != 0 ? (V)((M)x ^ packed_bits_of<K, 1, C>) : x,
+#else
+#define RGA_DETAIL_PACKED_B(c) y = RGA_DETAIL_PACKED_OPERAND(rb, c.rb, c.b_same, c.bi, b)
+#define RGA_DETAIL_PACKED_FLIPS(c)
+#endif
+  // the multiplies, in the plan's order
+  ((x = RGA_DETAIL_PACKED_OPERAND(ra, (packed_col<K, C>.ra), (packed_col<K, C>.a_same), (packed_col<K, C>.ai), a),
+    RGA_DETAIL_PACKED_FLIPS((packed_col<K, C>)) x = packed_col<K, C>.coef_vec ? x * packed_coefs_of<K, C> : x,
+    RGA_DETAIL_PACKED_B((packed_col<K, C>)), x = x * y,
+    x = packed_col<K, C>.masked ? (V)((M)x & packed_bits_of<K, 0, C>) : x,
+    part[packed_col<K, C>.part] = packed_col<K, C>.starts ? x
+                                  : packed_col<K, C>.sub  ? part[packed_col<K, C>.part] - x
+                                                          : part[packed_col<K, C>.part] + x),
+   ...);
+#undef RGA_DETAIL_PACKED_B
+#undef RGA_DETAIL_PACKED_FLIPS
+  // the partial sums into their registers
+  ((x = packed_sum<K, P>.swap ? packed_shuffle<packed_lo<K, packed_lanes::swap, P>, packed_hi<K, packed_lanes::swap, P>>(
+                                    part[P], zero, lanes)
+                              : part[P],
+    x = packed_sum<K, P>.flip_any ? (V)((M)x ^ packed_bits_of<K, 2, P>) : x,
+    acc[packed_sum<K, P>.reg] = packed_sum<K, P>.first_of_reg ? x : acc[packed_sum<K, P>.reg] + x),
+   ...);
   if constexpr (K::out_regs == 2 && 2 * sizeof(V) <= lane_bytes) {
     // two registers narrower than the target's: joined into one (one insert) and stored at once,
     // else the caller's copy of the result reads both stores as one wide load, which store
     // forwarding does not serve (at -O3 -march=native the motor product in a loop took 2.4 times as long)
-    using V2 = typename vector_of<std::remove_cvref_t<decltype(acc[0][0])>, 2 * K::W>::type;
-    const V2 both = join_registers<V2>(acc[0], acc[1], std::make_index_sequence<2 * K::W>{});
-    __builtin_memcpy(dst, static_cast<const void*>(&both), NOut * sizeof(acc[0][0]));
+    using V2 = typename vector_of<T, 2 * W>::type;
+    const V2 both = __builtin_shufflevector(acc[0], acc[1], static_cast<int>(I)..., static_cast<int>(W + I)...);
+    __builtin_memcpy(dst, static_cast<const void*>(&both), NOut * sizeof(T));
   } else {
-    __builtin_memcpy(dst, static_cast<const void*>(acc), NOut * sizeof(acc[0][0]));
+    __builtin_memcpy(dst, static_cast<const void*>(acc), NOut * sizeof(T));
   }
+}
+#undef RGA_DETAIL_PACKED_OPERAND
+
+// packed_emit with K's shape (for callers that do not name it).
+template <class K, class APos, class BPos, std::size_t NOut, std::size_t NA, std::size_t NB, class A, class B>
+RGA_ALWAYS_INLINE void packed_emit(void* dst, const A& a, const B& b) {
+  packed_emit<K, APos, BPos, NOut, NA, NB>(dst, a, b, packed_emit_shape<K>{});
 }
 
 // packed_emit's arithmetic in scalar code, for constant evaluation (and any caller that wants the

@@ -218,10 +218,10 @@ template <class Op, shape_t Keep, class A, class B, std::size_t... K>
           lanes::packed_eval<PK, PA, PB, Plan::size, na, nb>(buf, slot_pointers(a), slot_pointers(b));
         } else if constexpr (PR::direct) {
           R res;
-          lanes::packed_emit<PK, PA, PB, Plan::size, na, nb>(static_cast<void*>(&res), slot_pointers(a), slot_pointers(b));
+          lanes::packed_emit<PK, PA, PB, Plan::size, na, nb>(static_cast<void*>(&res), a, b, lanes::packed_emit_shape<PK>{});
           return res;
         } else {
-          lanes::packed_emit<PK, PA, PB, Plan::size, na, nb>(static_cast<void*>(buf), slot_pointers(a), slot_pointers(b));
+          lanes::packed_emit<PK, PA, PB, Plan::size, na, nb>(static_cast<void*>(buf), a, b, lanes::packed_emit_shape<PK>{});
         }
         [&]<std::size_t... S>(std::index_sequence<S...>) { ((r[S] = buf[PR::pos[S]]), ...); }(
             std::make_index_sequence<Plan::size>{});
