@@ -87,8 +87,13 @@ bool check_packed(const A& a, const B& b, const T (&scalar)[N], const char* name
   using PR = detail::memory_positions<R>;
   using K = detail::lanes::packed_kernel<T, Plan, Plan::term_count, Plan::size, na, nb, PA, PB, PR>;
   if constexpr (K::lp.ok) {
-    T out[Plan::size], lane[Plan::size];
+    // the plan's scalar cost, counted in its pass over the terms: the scalar kernel's
+    static_assert(K::lp.scalar_cost == detail::cost_of_terms(Plan::terms, Plan::term_count).total());
+    T out[Plan::size], lane[Plan::size], direct[Plan::size];
     detail::lanes::packed_emit<K, PA, PB, Plan::size, na, nb>(out, detail::slot_pointers(a), detail::slot_pointers(b));
+    // the operands themselves (each register one load where a type's members are its positions)
+    detail::lanes::packed_emit<K, PA, PB, Plan::size, na, nb>(direct, a, b);
+    CHECK(std::memcmp(out, direct, sizeof out) == 0);
     for (std::size_t s = 0; s < Plan::size; ++s) lane[s] = out[PR::pos[s]];
     long double mag[Plan::size] = {};
     std::size_t count[Plan::size] = {};

@@ -129,25 +129,37 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
                                                         const std::uint32_t* apos, const std::uint32_t* bpos) {
   constexpr std::size_t C = Terms == 0 ? 1 : Terms;
   packed_plan<Cols, W> p{};
-  if (nt == 0 || W > max_kernel_lanes || nt > C) p.ok = false;
-  for (std::size_t k = 0; k < nt; ++k)
-    if (terms[k].sa == no_operand || terms[k].sb == no_operand) p.ok = false;
-  if (!p.ok) return p;
-  // the terms at their positions (local arrays: no calls in the loops below)
+  if (nt == 0 || W > max_kernel_lanes || nt > C) {
+    p.ok = false;
+    return p;
+  }
+  // the terms at their positions (local arrays: no calls in the loops below), the positions with
+  // terms, and the scalar kernel's cost in the same pass (cost_of_terms, every term binary: its
+  // multiply, one more multiply or an add for |coef| > 2 or = 2, its add into the slot or the
+  // negation of a slot's first negative term)
   struct positioned_term {
     std::uint32_t sa, sb, slot;
     long long coef;
   };
   positioned_term t[C];
-  for (std::size_t k = 0; k < nt; ++k)
-    t[k] = {apos[terms[k].sa], bpos[terms[k].sb], opos[terms[k].slot], terms[k].coef};
+  bool live[C + W] = {};
+  std::size_t scalar_cost = 0;
   p.out_regs = (out_count + W - 1) / W;
   p.a_regs = (na + W - 1) / W;
   p.b_regs = (nb + W - 1) / W;
+  for (std::size_t k = 0; k < nt; ++k) {
+    const kernel_term& x = terms[k];
+    if (x.sa == no_operand || x.sb == no_operand) {
+      p.ok = false;
+      return p;
+    }
+    const std::uint32_t sa = apos[x.sa], sb = bpos[x.sb], slot = opos[x.slot];
+    t[k] = {sa, sb, slot, x.coef};
+    live[slot] = true;
+    scalar_cost += 1 + (x.coef >= 2 || x.coef <= -2 ? 1 : 0) + (!x.first || x.coef < 0 ? 1 : 0);
+  }
   std::size_t cost = p.a_regs + p.b_regs + p.out_regs;
   bool used[C] = {};
-  bool live[C + W] = {};  // the positions with terms
-  for (std::size_t k = 0; k < nt; ++k) live[t[k].slot] = true;
   // A shuffle as 4 bits per lane; the shuffles made so far, tagged 2 reg + (0: a, 1: b), with the
   // lanes whose sign they flip (way 4's signed shuffles of a; 0: the shuffle itself).
   std::uint64_t identity = 0;
@@ -442,7 +454,7 @@ template <std::size_t Cols, std::size_t W, std::size_t Terms>
     }
   }
   p.lane_cost = cost;
-  p.scalar_cost = cost_of_terms(terms, nt).total();
+  p.scalar_cost = scalar_cost;
   return p;
 }
 
