@@ -38,7 +38,7 @@ using unary_table = std::array<table_entry, blade_count<A>>;
   return above;
 }
 [[nodiscard]] constexpr int reorder_sign(std::uint32_t a, std::uint32_t b) {
-  return (__builtin_popcount(a & prefix_parity_above(b)) & 1) ? -1 : 1;
+  return (detail::popcount(a & prefix_parity_above(b)) & 1) ? -1 : 1;
 }
 
 // The basis of an algebra of NB blades in plain arrays: one constant per algebra (flat<A>),
@@ -73,7 +73,7 @@ template <algebra_descriptor A>
   f.metric_of_mask[0] = 1;
   // a set of vectors: its lowest vector's entry times the rest's product (already computed)
   for (std::size_t i = 1; i < nb; ++i)
-    f.metric_of_mask[i] = A::metric[static_cast<std::size_t>(__builtin_ctz(static_cast<unsigned>(i)))] * f.metric_of_mask[i & (i - 1)];
+    f.metric_of_mask[i] = A::metric[static_cast<std::size_t>(detail::countr_zero(static_cast<unsigned>(i)))] * f.metric_of_mask[i & (i - 1)];
   // u ^ right(u) = antiscalar = left(u) ^ u: the wedge of i and the complementary blade k is
   // sign_i sign_k (reordering sign) times the named antiscalar's sign, and the complement is that
   // coefficient (+-1) times blade k.
@@ -145,7 +145,7 @@ constexpr std::size_t fill_pairs(const flat_algebra<NB>& f, pair_rule r, const s
       const int coef = metric[common];
       if (coef == 0) continue;
       const std::uint32_t m = a ^ mb[j];
-      const int sign = (__builtin_popcount(a & above[j]) & 1) ? -sa : sa;
+      const int sign = (detail::popcount(a & above[j]) & 1) ? -sa : sa;
       out[n++] = static_cast<long long>(sign * sb[j] * coef * rs[m]) * (1ll << 24) + at + static_cast<long long>(j << 8) + ri[m];
     }
   }
@@ -206,7 +206,7 @@ template <algebra_descriptor A>
   unary_table<A> t{};
   table_entry* const out = t.data();
   for (std::size_t i = 0; i < blade_count<A>; ++i) {
-    const int grade_i = __builtin_popcount(mask[i]);
+    const int grade_i = detail::popcount(mask[i]);
     const int g = anti ? static_cast<int>(A::dim) - grade_i : grade_i;
     out[i] = {((g * (g - 1) / 2) % 2) ? -1 : 1, static_cast<std::uint8_t>(i)};
   }
