@@ -203,9 +203,17 @@ template <class A, class B>
   using T = common_scalar_t<A, B>;
   using namespace detail::motion;
   detail::expects_unit_operator(q);
-  if constexpr (lanes_taken<A, B, point_lane_cost>())
-    if (!RGA_CONSTANT_EVALUATED()) return point_motor_lanes(q, p);
-  return point_motor(parts<T>(q), {T(p.x), T(p.y), T(p.z)}, T(p.w));
+  // The scalar rendering under `if (RGA_CONSTANT_EVALUATED())`, the lanes after it: g++ drops the
+  // branch not taken before gimplifying for that test, not for `if (!RGA_CONSTANT_EVALUATED())`,
+  // so at run time it never lowers the scalar formula's helpers (the same below).
+  if constexpr (lanes_taken<A, B, point_lane_cost>()) {
+    if (RGA_CONSTANT_EVALUATED())
+      return point_motor(parts<T>(q), {T(p.x), T(p.y), T(p.z)}, T(p.w));
+    else
+      return point_motor_lanes(q, p);
+  } else {
+    return point_motor(parts<T>(q), {T(p.x), T(p.y), T(p.z)}, T(p.w));
+  }
 }
 // Q ⟇ l ⟇ Q̰ (precondition: transform_needs_unit_operator): in two stages, 51 multiplies and 60
 // adds, of which 27 and 21 per line once the first stage is hoisted out of a loop.
@@ -214,9 +222,14 @@ template <class A, class B>
   using T = common_scalar_t<A, B>;
   using namespace detail::motion;
   detail::expects_unit_operator(q);
-  if constexpr (form_of<T, line_lane_cost>() == transform_form::two_stages && lanes_taken<A, B, line_lane_cost>())
-    if (!RGA_CONSTANT_EVALUATED()) return line_two_stage_lanes(q, l);
-  return line_two_stage_scalar(as_motor<T>(q), line<T>(T(l.vx), T(l.vy), T(l.vz), T(l.mx), T(l.my), T(l.mz)));
+  if constexpr (form_of<T, line_lane_cost>() == transform_form::two_stages && lanes_taken<A, B, line_lane_cost>()) {
+    if (RGA_CONSTANT_EVALUATED())
+      return line_two_stage_scalar(as_motor<T>(q), line<T>(T(l.vx), T(l.vy), T(l.vz), T(l.mx), T(l.my), T(l.mz)));
+    else
+      return line_two_stage_lanes(q, l);
+  } else {
+    return line_two_stage_scalar(as_motor<T>(q), line<T>(T(l.vx), T(l.vy), T(l.vz), T(l.mx), T(l.my), T(l.mz)));
+  }
 }
 // Q ⟇ g ⟇ Q̰ (precondition: transform_needs_unit_operator): in two stages, 33 multiplies and 39
 // adds, of which 12 and 12 per plane once the first stage is hoisted out of a loop.
@@ -225,9 +238,14 @@ template <class A, class B>
   using T = common_scalar_t<A, B>;
   using namespace detail::motion;
   detail::expects_unit_operator(q);
-  if constexpr (form_of<T, plane_lane_cost>() == transform_form::two_stages && lanes_taken<A, B, plane_lane_cost>())
-    if (!RGA_CONSTANT_EVALUATED()) return plane_two_stage_lanes(q, g);
-  return plane_two_stage_scalar(as_motor<T>(q), plane<T>(T(g.x), T(g.y), T(g.z), T(g.w)));
+  if constexpr (form_of<T, plane_lane_cost>() == transform_form::two_stages && lanes_taken<A, B, plane_lane_cost>()) {
+    if (RGA_CONSTANT_EVALUATED())
+      return plane_two_stage_scalar(as_motor<T>(q), plane<T>(T(g.x), T(g.y), T(g.z), T(g.w)));
+    else
+      return plane_two_stage_lanes(q, g);
+  } else {
+    return plane_two_stage_scalar(as_motor<T>(q), plane<T>(T(g.x), T(g.y), T(g.z), T(g.w)));
+  }
 }
 // Q ⟇ R ⟇ Q̰: the motion R seen in the frame moved by Q (transform_needs_unit_operator; 51 multiplies, 39 adds).
 template <class A, class B>
