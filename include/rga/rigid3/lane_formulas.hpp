@@ -100,18 +100,46 @@ template <class T>
 }
 
 // Q on a point: a = v×p + pw m, e = vw a + v×a − (mw pw) v, p' = p + 2 e (point_motor); lane 3 of
-// e is 0, so p'w = pw.
+// e is 0, so p'w = pw. What transform() runs, so written out in one function: the operations of
+// load_motor and cross_lanes in their order, without the helper templates (each function template
+// instantiated costs g++ its lowering and early optimization even when inlined away: 0.01 G
+// instructions for these, docs/compile_time.md); the same emitted instructions.
 template <class T>
 [[nodiscard]] RGA_ALWAYS_INLINE point<T> point_motor_lanes(const motor<T>& q, const point<T>& p) {
   using V = typename lane4<T>::type;
+  using M = typename lane4<T>::mask;
+  static_assert(sizeof(motor<T>) == 8 * sizeof(T) && std::is_standard_layout_v<motor<T>>);
   static_assert(sizeof(point<T>) == 4 * sizeof(T) && std::is_standard_layout_v<point<T>>);
-  const motor_lanes<T> k = load_motor(q);
-  const V x = load_lanes<V>(p);
-  const V w = broadcast_lane<3>(x);
-  const V a = cross_lanes(k.v, k.vyzx, x) + w * k.m;
-  const V e = (k.vw * a + cross_lanes(k.v, k.vyzx, a)) - (k.mw * w) * k.v;
+  V qv, qm, x;
+  std::memcpy(&qv, &q, sizeof qv);                                         // vx vy vz vw
+  std::memcpy(&qm, reinterpret_cast<const char*>(&q) + sizeof qv, sizeof qm);  // mx my mz mw
+  const M xyz{-1, -1, -1, 0};
+  V vw = __builtin_shufflevector(qv, qv, 3, 3, 3, 3), mw = __builtin_shufflevector(qm, qm, 3, 3, 3, 3);
+  lanes::keep_shuffle(vw);
+  lanes::keep_shuffle(mw);
+  const V v = V(M(qv) & xyz);
+  V vyzx = __builtin_shufflevector(v, v, 1, 2, 0, 3);
+  lanes::keep_shuffle(vyzx);
+  const V m = V(M(qm) & xyz);
+  std::memcpy(&x, &p, sizeof x);
+  V w = __builtin_shufflevector(x, x, 3, 3, 3, 3);
+  lanes::keep_shuffle(w);
+  // a = v×x + w m, each cross (u ⊙ w.yzx − u.yzx ⊙ w).yzx as cross_lanes
+  V xyzx = __builtin_shufflevector(x, x, 1, 2, 0, 3);
+  lanes::keep_shuffle(xyzx);
+  V vx = V(v * xyzx - vyzx * x);
+  V vxr = __builtin_shufflevector(vx, vx, 1, 2, 0, 3);
+  lanes::keep_shuffle(vxr);
+  const V a = vxr + w * m;
+  V ayzx = __builtin_shufflevector(a, a, 1, 2, 0, 3);
+  lanes::keep_shuffle(ayzx);
+  V va = V(v * ayzx - vyzx * a);
+  V var = __builtin_shufflevector(va, va, 1, 2, 0, 3);
+  lanes::keep_shuffle(var);
+  const V e = (vw * a + var) - (mw * w) * v;
+  const V r = x + T(2) * e;
   point<T> out;
-  store_lanes(out, V(x + T(2) * e));
+  std::memcpy(static_cast<void*>(&out), &r, sizeof r);
   return out;
 }
 
