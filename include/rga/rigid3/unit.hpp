@@ -19,10 +19,12 @@ struct transform_needs_unit_operator {
 }  // namespace precondition
 
 namespace detail {
+// The check of core/tolerance.hpp on X's motor numbers, where unit_check_active says (its test
+// written out: one function template fewer for g++ to lower in every TU that transforms).
 template <class Reason = precondition::transform_needs_unit_operator, class T>
 constexpr void expects_unit_operator(const motor<T>& q) {
   if constexpr (unit_checked<T>)
-    if (unit_check_active<T>())
+    if (RGA_CONSTANT_EVALUATED() || runtime_unit_checks)
       expects_unit<Reason>(T(q.vx * q.vx + q.vy * q.vy + q.vz * q.vz + q.vw * q.vw),
                            T(q.vx * q.mx + q.vy * q.my + q.vz * q.mz + q.vw * q.mw),
                            T(q.mx * q.mx + q.my * q.my + q.mz * q.mz + q.mw * q.mw));
@@ -30,7 +32,7 @@ constexpr void expects_unit_operator(const motor<T>& q) {
 template <class Reason = precondition::transform_needs_unit_operator, class T>
 constexpr void expects_unit_operator(const flector<T>& f) {
   if constexpr (unit_checked<T>)
-    if (unit_check_active<T>())
+    if (RGA_CONSTANT_EVALUATED() || runtime_unit_checks)
       expects_unit<Reason>(T(f.gx * f.gx + f.gy * f.gy + f.gz * f.gz + f.pw * f.pw),
                            T(f.gx * f.px + f.gy * f.py + f.gz * f.pz + f.pw * f.gw),
                            T(f.px * f.px + f.py * f.py + f.pz * f.pz + f.gw * f.gw));
