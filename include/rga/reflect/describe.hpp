@@ -155,6 +155,17 @@ template <class D, class S>
     return true;
 }
 
+// Whether an adapted type (accessors) holds the Euclidean vector blades alone (below). Intrusive
+// types never ask, so that they neither instantiate nor evaluate vector_blades (small.cpp: 0.0025 G
+// instructions of clang, none of g++; docs/compile_time.md).
+template <class D, class Alg>
+[[nodiscard]] constexpr bool bare_direction(shape_t shape) {
+  if constexpr (described_by_accessors<D>)
+    return shape == vector_blades<Alg>(false) && vector_blades<Alg>(true) != 0;
+  else
+    return false;
+}
+
 template <class S>
 struct named_layout {
   using D = named_description<S>;
@@ -184,8 +195,7 @@ struct named_layout {
 
   // An adapted x, y, z (the Euclidean vector blades, no weight) is a direction, which translations
   // leave alone: almost never what a struct Vec3 { x, y, z } means, so it must be said.
-  static constexpr bool is_bare_direction =
-      shape == vector_blades<Alg>(false) && vector_blades<Alg>(true) != 0 && described_by_accessors<D>;
+  static constexpr bool is_bare_direction = bare_direction<D, Alg>(shape);
   static_assert(!is_bare_direction || requires { D::explicit_direction; },
                 "rga: RGA_ADAPT of the Euclidean coordinates alone (x e1, y e2, z e3) would be a direction (w = 0, "
                 "untouched by translations): write RGA_ADAPT_POINT for a point with w = 1, or RGA_ADAPT_DIRECTION "
