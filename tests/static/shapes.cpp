@@ -156,4 +156,24 @@ static_assert(!rga::scalar<decltype(rga::e1)>);
 static_assert(!rga::algebra_descriptor<int>);
 static_assert(rga::algebra_descriptor<rga::rigid3> && rga::algebra_descriptor<rga::rigid2>);
 
+// The result types registered by shape (RGA_RESULT_TYPE_SHAPE in rigid3/types.hpp and
+// rigid2/types.hpp) hold the shape each type's description declares: a product of that shape
+// returns the named type, for any scalar.
+template <class Alg, template <class> class X>
+constexpr bool registered_by_its_description =
+    std::is_same_v<rga::result_type_t<Alg, float, rga::detail::described_shape<X<int>>>, X<float>> &&
+    std::is_same_v<rga::result_type_t<Alg, long double, rga::shape_of<X<double>>>, X<long double>>;
+static_assert(registered_by_its_description<rga::rigid3, rga::point>);
+static_assert(registered_by_its_description<rga::rigid3, rga::line>);
+static_assert(registered_by_its_description<rga::rigid3, rga::plane>);
+static_assert(registered_by_its_description<rga::rigid3, rga::motor>);
+static_assert(registered_by_its_description<rga::rigid3, rga::flector>);
+static_assert(registered_by_its_description<rga::rigid3, rga::magnitude>);
+static_assert(registered_by_its_description<rga::rigid2, rga::planar::point>);
+static_assert(registered_by_its_description<rga::rigid2, rga::planar::line>);
+static_assert(registered_by_its_description<rga::rigid2, rga::planar::motor>);
+static_assert(registered_by_its_description<rga::rigid2, rga::planar::flector>);
+static_assert(registered_by_its_description<rga::rigid2, rga::planar::magnitude>);
+static_assert(rga::blade_shape(1, 2, 3, 4) == point_shape && rga::blade_shape() == 0);
+
 }  // namespace

@@ -5,11 +5,11 @@
 // same vectors is the parity of that list. Nothing below is a typed-in table.
 #pragma once
 
+#include "bits.hpp"
 #include "config.hpp"
 #include "name.hpp"
 
 #include <array>
-#include "bits.hpp"
 #include <cstddef>
 #include <cstdint>
 #include <concepts>

@@ -10,11 +10,12 @@
 // overflows or underflows, and no rounding mode or Boost.Multiprecision is involved.
 #pragma once
 
-#include "config.hpp"
-
-#include "bits.hpp"
+#include <bit>
 #include <cstddef>
 #include <cstdint>
+
+#include "bits.hpp"
+#include "config.hpp"
 
 RGA_BEGIN_NAMESPACE namespace detail {
 

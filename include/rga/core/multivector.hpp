@@ -2,10 +2,10 @@
 #pragma once
 
 #include <array>
-#include "bits.hpp"
 #include <cstddef>
 #include <utility>
 
+#include "bits.hpp"
 #include "value.hpp"
 
 RGA_BEGIN_NAMESPACE

@@ -6,8 +6,8 @@
 #include <concepts>
 #include <type_traits>
 
-#include "bits.hpp"
 #include "algebra.hpp"
+#include "bits.hpp"
 
 RGA_BEGIN_NAMESPACE
 
@@ -41,6 +41,11 @@ template <std::size_t Slot, value X>
 [[nodiscard]] constexpr std::size_t shape_size(shape_t s) { return static_cast<std::size_t>(detail::popcount(s)); }
 [[nodiscard]] constexpr std::size_t slot_of(shape_t s, std::size_t blade) {
   return shape_size(s & ((shape_t{1} << blade) - 1));
+}
+// The shape holding the given basis blades (by basis index).
+template <class... I>
+[[nodiscard]] constexpr shape_t blade_shape(I... blade) {
+  return (shape_t{0} | ... | (shape_t{1} << blade));
 }
 // Whether shape s holds basis blade `blade`.
 [[nodiscard]] constexpr bool has_blade(shape_t s, std::size_t blade) { return (s >> blade) & 1u; }

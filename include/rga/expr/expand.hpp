@@ -12,10 +12,10 @@
 #pragma once
 
 #include <array>
-#include "../core/bits.hpp"
 #include <cstdint>
 #include <tuple>
 
+#include "../core/bits.hpp"
 #include "../core/products.hpp"
 #include "expression.hpp"
 #include "polynomial.hpp"

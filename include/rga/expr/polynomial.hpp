@@ -22,9 +22,10 @@
 
 #include "../core/config.hpp"
 
-#include "../core/bits.hpp"
 #include <cstddef>
 #include <cstdint>
+
+#include "../core/bits.hpp"
 
 RGA_BEGIN_NAMESPACE namespace detail {
 

@@ -23,17 +23,17 @@
 #pragma once
 
 #include <array>
-#include "../core/bits.hpp"
+#include <bit>
 #include <cfloat>
 #include <cstddef>
 #include <cstdint>
 #include <type_traits>
 
+#include "../core/bits.hpp"
 #include "../core/exact_sign.hpp"
 #include "../core/config.hpp"
 #include "../core/precondition.hpp"
 #include "../core/products.hpp"
-
 
 RGA_BEGIN_NAMESPACE
 

@@ -522,3 +522,13 @@ RGA_END_NAMESPACE
   struct rga::result_type<Alg, T, ::rga::detail::described_shape<Template<int>>> {                            \
     using type = Template<T>;                                                                                 \
   };
+// The same with the shape given: an algebra's own named types register so (rigid3/types.hpp,
+// rigid2/types.hpp), because finding the shape from the description instantiates Template<int>
+// and reads its names, for every type of the algebra in every TU that computes a product (0.014 G
+// instructions of g++ and clang for rigid3's six, docs/compile_time.md). tests/static/shapes.cpp
+// checks each given shape against the type's description.
+#define RGA_RESULT_TYPE_SHAPE(Alg, Template, Shape)                                                           \
+  template <class T>                                                                                          \
+  struct rga::result_type<Alg, T, (Shape)> {                                                                  \
+    using type = Template<T>;                                                                                 \
+  };

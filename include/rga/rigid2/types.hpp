@@ -79,8 +79,10 @@ magnitude(T, T) -> magnitude<T>;
 }  // namespace planar
 RGA_END_NAMESPACE
 
-RGA_RESULT_TYPE(rga::rigid2, rga::planar::point)
-RGA_RESULT_TYPE(rga::rigid2, rga::planar::line)
-RGA_RESULT_TYPE(rga::rigid2, rga::planar::motor)
-RGA_RESULT_TYPE(rga::rigid2, rga::planar::flector)
-RGA_RESULT_TYPE(rga::rigid2, rga::planar::magnitude)
+// The result types by shape (basis indices; tests/static/shapes.cpp checks them against the
+// descriptions above).
+RGA_RESULT_TYPE_SHAPE(rga::rigid2, rga::planar::point, rga::blade_shape(1, 2, 3))  // e1 e2 e3
+RGA_RESULT_TYPE_SHAPE(rga::rigid2, rga::planar::line, rga::blade_shape(4, 5, 6))  // e23 e31 e12
+RGA_RESULT_TYPE_SHAPE(rga::rigid2, rga::planar::motor, rga::blade_shape(1, 2, 3, 7))  // e1 e2 e3 e123
+RGA_RESULT_TYPE_SHAPE(rga::rigid2, rga::planar::flector, rga::blade_shape(0, 4, 5, 6))  // 1 e23 e31 e12
+RGA_RESULT_TYPE_SHAPE(rga::rigid2, rga::planar::magnitude, rga::blade_shape(0, 7))  // 1 e123

@@ -71,9 +71,11 @@ magnitude(T, T) -> magnitude<T>;
 
 RGA_END_NAMESPACE
 
-RGA_RESULT_TYPE(rga::rigid3, rga::point)
-RGA_RESULT_TYPE(rga::rigid3, rga::line)
-RGA_RESULT_TYPE(rga::rigid3, rga::plane)
-RGA_RESULT_TYPE(rga::rigid3, rga::motor)
-RGA_RESULT_TYPE(rga::rigid3, rga::flector)
-RGA_RESULT_TYPE(rga::rigid3, rga::magnitude)
+// The result types by shape (basis indices of API.md's order; tests/static/shapes.cpp checks them
+// against the descriptions above).
+RGA_RESULT_TYPE_SHAPE(rga::rigid3, rga::point, rga::blade_shape(1, 2, 3, 4))  // e1 e2 e3 e4
+RGA_RESULT_TYPE_SHAPE(rga::rigid3, rga::line, rga::blade_shape(5, 6, 7, 8, 9, 10))  // e41 e42 e43 e23 e31 e12
+RGA_RESULT_TYPE_SHAPE(rga::rigid3, rga::plane, rga::blade_shape(11, 12, 13, 14))  // e423 e431 e412 e321
+RGA_RESULT_TYPE_SHAPE(rga::rigid3, rga::motor, rga::blade_shape(0, 5, 6, 7, 8, 9, 10, 15))  // 1 e41 e42 e43 e23 e31 e12 e1234
+RGA_RESULT_TYPE_SHAPE(rga::rigid3, rga::flector, rga::blade_shape(1, 2, 3, 4, 11, 12, 13, 14))  // e1 e2 e3 e4 e423 e431 e412 e321
+RGA_RESULT_TYPE_SHAPE(rga::rigid3, rga::magnitude, rga::blade_shape(0, 15))  // 1 e1234
