@@ -62,7 +62,9 @@
 // folds the builtin while it lowers the function, so the branch not taken (the scalar rendering
 // beside a lane kernel) is never gimplified, where std::is_constant_evaluated() is a call that
 // folds only after inlining, by which time both branches went through the early passes (0.03 G
-// instructions of g++ for two float motors composed, docs/compile_time.md).
+// instructions of g++ for two float motors composed, docs/compile_time.md). Only the test as
+// written folds early: write `if (RGA_CONSTANT_EVALUATED()) scalar; else lanes;`, not
+// `if (!RGA_CONSTANT_EVALUATED())`, which g++ lowers as a run-time branch.
 #if defined(__GNUC__) || defined(__clang__)
 #define RGA_CONSTANT_EVALUATED() __builtin_is_constant_evaluated()
 #else

@@ -295,12 +295,13 @@ template <class Op, shape_t Keep, class A, class B, std::size_t... K>
         return make_result<Alg, T, Plan::shape>(r);
       } else {
         if constexpr (LK::chosen_per_item) {
-          if (!RGA_CONSTANT_EVALUATED()) {
+          if (RGA_CONSTANT_EVALUATED())  // the positive test: core/config.hpp
+            emit<T, Plan>(r.data(), slot_pointers(a), slot_pointers(b), terms);
+          else
             lanes::lane_emit<LK, Plan::size, na, nb>(r.data(), slot_pointers(a), slot_pointers(b));
-            return make_result<Alg, T, Plan::shape>(r);
-          }
+        } else {
+          emit<T, Plan>(r.data(), slot_pointers(a), slot_pointers(b), terms);
         }
-        emit<T, Plan>(r.data(), slot_pointers(a), slot_pointers(b), terms);
         return make_result<Alg, T, Plan::shape>(r);
       }
     } else {

@@ -210,10 +210,15 @@ template <value X, value U>
   using T = common_scalar_t<scalar_of<X>, scalar_of<U>>;
   using plan = detail::sandwich_plan<algebra_of<X>, shape_of<X>, shape_of<U>>;
   // The lanes at run time where they pay; the scalar fused kernel, the same values bit for bit,
-  // in constant evaluation and elsewhere.
-  if constexpr (detail::sandwich_runs_lanes<X, U>())
-    if (!RGA_CONSTANT_EVALUATED()) return plan::template eval_quadratic_lanes<T, T, detail::memory_positions<X>>(x, u);
-  return sandwich_operator<algebra_of<X>, T, shape_of<X>, shape_of<U>>(x)(u);
+  // in constant evaluation and elsewhere (the positive test: core/config.hpp).
+  if constexpr (detail::sandwich_runs_lanes<X, U>()) {
+    if (RGA_CONSTANT_EVALUATED())
+      return sandwich_operator<algebra_of<X>, T, shape_of<X>, shape_of<U>>(x)(u);
+    else
+      return plan::template eval_quadratic_lanes<T, T, detail::memory_positions<X>>(x, u);
+  } else {
+    return sandwich_operator<algebra_of<X>, T, shape_of<X>, shape_of<U>>(x)(u);
+  }
 }
 template <value X, value U>
   requires(detail::sandwich_form_of<X, U>() == detail::sandwich_form::by_count)

@@ -203,9 +203,9 @@ template <class A, class B>
   using T = common_scalar_t<A, B>;
   using namespace detail::motion;
   detail::expects_unit_operator(q);
-  // The scalar rendering under `if (RGA_CONSTANT_EVALUATED())`, the lanes after it: g++ drops the
-  // branch not taken before gimplifying for that test, not for `if (!RGA_CONSTANT_EVALUATED())`,
-  // so at run time it never lowers the scalar formula's helpers (the same below).
+  // The scalar rendering under `if (RGA_CONSTANT_EVALUATED())`, the lanes in its else (not a
+  // negated test, core/config.hpp): at run time g++ never lowers the scalar formula's helpers (the
+  // same below).
   if constexpr (lanes_taken<A, B, point_lane_cost>()) {
     if (RGA_CONSTANT_EVALUATED())
       return point_motor(parts<T>(q), {T(p.x), T(p.y), T(p.z)}, T(p.w));
